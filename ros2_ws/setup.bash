@@ -1,0 +1,53 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+#
+# source ros2_ws/setup.bash — a shell with the project's venv, the colcon overlay and
+# discovery kept on this host. Run ros2_ws/bootstrap.sh (or `make test`) once before.
+#
+# DDS discovery stays on localhost by default (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST,
+# ROS_STATIC_PEERS=127.0.0.1). To reach a robot or nodes on another host, widen it on purpose:
+#   CURIOSITY_KEEP_DISCOVERY=1 ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET source ros2_ws/setup.bash
+
+_cc_ws="$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")" && pwd)"
+_cc_root="$(dirname "$_cc_ws")"
+
+if [ ! -x "$_cc_root/.venv/bin/python" ] || [ ! -f "$_cc_ws/install/setup.bash" ]; then
+  echo "ros2_ws/setup.bash: the workspace is not built; run $_cc_ws/bootstrap.sh first" >&2
+  unset _cc_ws _cc_root
+  return 1 2>/dev/null || exit 1
+fi
+
+# A real ROS 2 `ros2` already on PATH stays the one that runs: the venv's shim defers to it.
+if [ -z "${CURIOSITY_REAL_ROS2:-}" ] && command -v ros2 >/dev/null 2>&1; then
+  _cc_found="$(command -v ros2)"
+  case "$_cc_found" in
+    "$_cc_root/.venv/"*) ;;
+    *) export CURIOSITY_REAL_ROS2="$_cc_found" ;;
+  esac
+  unset _cc_found
+fi
+
+export VIRTUAL_ENV="$_cc_root/.venv"
+case ":$PATH:" in *":$VIRTUAL_ENV/bin:"*) ;; *) export PATH="$VIRTUAL_ENV/bin:$PATH" ;; esac
+# The ROS wheels install their share/ into the venv: make it the underlay of the overlay.
+case ":${AMENT_PREFIX_PATH:-}:" in
+  *":$VIRTUAL_ENV:"*) ;;
+  *) export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}" ;;
+esac
+case ":${CMAKE_PREFIX_PATH:-}:" in
+  *":$VIRTUAL_ENV:"*) ;;
+  *) export CMAKE_PREFIX_PATH="$VIRTUAL_ENV${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}" ;;
+esac
+
+# shellcheck disable=SC1091
+COLCON_CURRENT_PREFIX="$_cc_ws/install" . "$_cc_ws/install/setup.bash"
+
+export COLCON_DEFAULTS_FILE="$_cc_ws/colcon_defaults.yaml"
+export RMW_IMPLEMENTATION="${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
+export ROS_DISTRO="${ROS_DISTRO:-jazzy}"
+if [ "${CURIOSITY_KEEP_DISCOVERY:-0}" != 1 ]; then
+  export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
+  export ROS_STATIC_PEERS=127.0.0.1
+fi
+export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-0}"
+
+unset _cc_ws _cc_root
