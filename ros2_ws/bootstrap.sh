@@ -87,11 +87,19 @@ fi
 # --- 4. colcon build of src/ (skipped when no source changed since the last good build). ------
 export AMENT_PREFIX_PATH="$VENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
 export CMAKE_PREFIX_PATH="$VENV${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}"
-src_hash="$(cd "$ROOT" && find src -type f ! -path '*/__pycache__/*' ! -name '*.pyc' -printf '%p %T@ %s\n' | sort | sha256sum | cut -c1-16)"
+# The sources: what git would track under src/ (ignored caches do not count), else every file.
+if git -C "$ROOT" rev-parse --git-dir >/dev/null 2>&1; then
+  list_src() { git -C "$ROOT" ls-files -co --exclude-standard -z src | (cd "$ROOT" && xargs -0 -r stat -c '%n %Y %s'); }
+else
+  list_src() { (cd "$ROOT" && find src -type f ! -path '*/__pycache__/*' ! -path '*/.pytest_cache/*' -printf '%p %T@ %s\n'); }
+fi
+src_hash="$(list_src | sort | sha256sum | cut -c1-16)"
 if [ "$rebuild" = 1 ] || [ "$(cat "$WS/.stamp-build" 2>/dev/null)" != "$src_hash" ] || [ ! -f "$WS/install/setup.bash" ]; then
   say "colcon build (src/ changed)"
   t0=$SECONDS
-  (cd "$WS" && COLCON_DEFAULTS_FILE="$WS/colcon_defaults.yaml" "$VENV/bin/colcon" build \
+  # (bytecode on, so that the installed packages get their .pyc files and setuptools is quiet)
+  (cd "$WS" && env -u PYTHONDONTWRITEBYTECODE COLCON_DEFAULTS_FILE="$WS/colcon_defaults.yaml" \
+      "$VENV/bin/colcon" build \
       --base-paths "$ROOT/src" \
       --cmake-args -DPython3_EXECUTABLE="$VPY" -DPYTHON_EXECUTABLE="$VPY" -DBUILD_TESTING=ON) \
     || die "colcon build failed; see $WS/log/latest_build"

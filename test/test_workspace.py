@@ -1,0 +1,146 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""The workspace promises: the nodes start and stop cleanly, bootstrap and setup.bash behave."""
+
+import os
+import pathlib
+import re
+import signal
+import subprocess
+import time
+
+from conftest import ROOT
+import pytest
+
+# (package, executable, a line its log shows once it is up)
+NODES = [
+    ('cozmo_bridge', 'bridge', r"bridge up, back-end 'sim'"),
+    ('perception', 'perception', r'perception up'),
+    ('curiosity_core', 'curiosity', r"curiosity up, preset 'experiment2'"),
+    ('curiosity_core', 'recorder', r'recorder up'),
+    ('grounding', 'wac', r'wac up'),
+]
+# Lines that show the nodes talking over DDS, each in the log of the node that heard it.
+TALK = {
+    'curiosity': r'bridge is up: robot at \(0 mm, 0 mm\)',
+    'recorder': r'interest tree at turn 0: 1 regions, 1 categories',
+    'wac': r'categories at turn 0: \[0\]',
+}
+
+
+def _wait_for(path, pattern, timeout):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if re.search(pattern, path.read_text()):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def test_nodes_start_talk_and_stop_cleanly_on_ctrl_c(ros_env, tmp_path):
+    procs = {}
+    try:
+        for package, exe, _ in NODES:
+            log = tmp_path / f'{exe}.log'
+            procs[exe] = (subprocess.Popen(['ros2', 'run', package, exe], env=ros_env,
+                                           stdout=log.open('w'), stderr=subprocess.STDOUT), log)
+        for package, exe, up in NODES:
+            assert _wait_for(procs[exe][1], up, 20), \
+                f'{exe} did not come up:\n{procs[exe][1].read_text()}'
+        for exe, pattern in TALK.items():
+            assert _wait_for(procs[exe][1], pattern, 20), \
+                f'{exe} did not hear its peer:\n{procs[exe][1].read_text()}'
+        for proc, _ in procs.values():
+            proc.send_signal(signal.SIGINT)
+        for exe, (proc, log) in procs.items():
+            assert proc.wait(timeout=15) == 0, f'{exe} exit code {proc.returncode}'
+            text = log.read_text()
+            assert f'{exe} shutting down' in text
+            assert 'Traceback' not in text and 'Failed to publish' not in text, text
+    finally:
+        for proc, _ in procs.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+
+
+@pytest.mark.parametrize('package,exe,argument,named', [
+    ('curiosity_core', 'curiosity', 'preset:=bogus', "'preset'"),
+    ('cozmo_bridge', 'bridge', 'backend:=nao', "'backend'"),
+    ('perception', 'perception', 'embedder:=resnet', "'embedder'"),
+])
+def test_bad_parameter_is_a_clear_error(ros_env, package, exe, argument, named):
+    out = subprocess.run(['ros2', 'run', package, exe, '--ros-args', '-p', argument],
+                         env=ros_env, capture_output=True, text=True, timeout=30)
+    assert out.returncode == 2
+    assert named in out.stderr and 'expected one of' in out.stderr
+    assert 'Traceback' not in out.stderr
+
+
+def _fresh_shell(script, **env):
+    base = {k: v for k, v in os.environ.items()
+            if not k.startswith(('ROS_', 'AMENT_', 'COLCON_', 'CURIOSITY_'))}
+    base.update(env)
+    return subprocess.run(['bash', '-c', script], env=base, capture_output=True, text=True,
+                          timeout=30, cwd=ROOT)
+
+
+def test_setup_bash_keeps_discovery_on_this_host():
+    out = _fresh_shell('source ros2_ws/setup.bash && env', ROS_AUTOMATIC_DISCOVERY_RANGE='SUBNET')
+    env = dict(line.split('=', 1) for line in out.stdout.splitlines() if '=' in line)
+    assert env['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST'
+    assert env['ROS_STATIC_PEERS'] == '127.0.0.1'
+    assert str(ROOT / '.venv') in env['AMENT_PREFIX_PATH'].split(':')
+    assert env['VIRTUAL_ENV'] == str(ROOT / '.venv')
+
+
+def test_setup_bash_widens_discovery_only_on_purpose():
+    out = _fresh_shell('source ros2_ws/setup.bash && echo $ROS_AUTOMATIC_DISCOVERY_RANGE',
+                       ROS_AUTOMATIC_DISCOVERY_RANGE='SUBNET', CURIOSITY_KEEP_DISCOVERY='1')
+    assert out.stdout.strip() == 'SUBNET'
+
+
+def test_setup_bash_gives_the_overlay_to_a_plain_python():
+    out = _fresh_shell('source ros2_ws/setup.bash && python -c '
+                       '"from curiosity_msgs.msg import Turn; print(Turn.STATUS_MOTION_TIMEOUT)"')
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == '2'
+
+
+def test_bootstrap_names_the_missing_python(tmp_path):
+    fake = tmp_path / 'python3.12'
+    fake.write_text('#!/bin/sh\necho 3.12\n')
+    fake.chmod(0o755)
+    out = _fresh_shell('bash ros2_ws/bootstrap.sh', PYTHON=str(fake))
+    assert out.returncode != 0
+    assert 'is Python 3.12; this project needs Python 3.11' in out.stderr
+    out = _fresh_shell('bash ros2_ws/bootstrap.sh', PYTHON='python-that-is-not-there')
+    assert out.returncode != 0 and 'needs CPython 3.11' in out.stderr
+
+
+def test_bootstrap_again_skips_install_and_build():
+    out = _fresh_shell('bash ros2_ws/bootstrap.sh')
+    assert out.returncode == 0, out.stderr
+    assert 'installing' not in out.stdout and 'colcon build' not in out.stdout, out.stdout
+    assert 'ready' in out.stdout
+
+
+def test_constraints_pin_everything_and_leave_out_ros_internal_dists():
+    lines = [line for line in (ROOT / 'ros2_ws' / 'constraints.txt').read_text().splitlines()
+             if line and not line.startswith('#')]
+    assert all(re.fullmatch(r'[a-z0-9._-]+==[\w.+]+', line) for line in lines), lines
+    names = {line.split('==')[0] for line in lines}
+    # Inside the ROS wheels, not on PyPI: a lock that names them cannot be installed.
+    assert not names & {'rclpy', 'std_msgs', 'rosidl_parser', 'action_msgs'}
+    assert {'ros-jazzy-rclpy', 'torch', 'numpy', 'rosbags', 'colcon-core'} <= names
+
+
+def test_message_definitions_comment_every_field():
+    share = pathlib.Path(ROOT, 'src', 'curiosity_msgs')
+    for path in sorted(share.glob('*/*.*')):
+        if path.suffix not in ('.msg', '.srv', '.action'):
+            continue
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            stripped = line.strip()
+            if not stripped or stripped.startswith('#') or stripped == '---':
+                continue
+            assert '#' in stripped, f'{path.name}:{number} has no comment: {stripped}'
