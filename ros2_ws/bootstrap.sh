@@ -84,6 +84,18 @@ fi
 #        Python; point them at this venv's Python and numpy include dirs (idempotent).
 "$VPY" "$WS/venv_tools.py" fix-cmake "$VENV"
 
+# The venv is the underlay prefix of the overlay (the ROS wheels install their share/ there);
+# like any ROS prefix it gets a local_setup script, which also keeps colcon-ros from warning.
+for sh in sh bash; do
+  [ -f "$VENV/local_setup.$sh" ] || cat > "$VENV/local_setup.$sh" <<'SETUP'
+# Written by ros2_ws/bootstrap.sh: this venv as a ROS 2 prefix (the underlay of ros2_ws/install).
+_venv_prefix="$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")" && pwd)"
+case ":${AMENT_PREFIX_PATH:-}:" in *":$_venv_prefix:"*) ;; *) export AMENT_PREFIX_PATH="$_venv_prefix${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}" ;; esac
+case ":${CMAKE_PREFIX_PATH:-}:" in *":$_venv_prefix:"*) ;; *) export CMAKE_PREFIX_PATH="$_venv_prefix${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}" ;; esac
+unset _venv_prefix
+SETUP
+done
+
 # --- 4. colcon build of src/ (skipped when no source changed since the last good build). ------
 export AMENT_PREFIX_PATH="$VENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
 export CMAKE_PREFIX_PATH="$VENV${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}"

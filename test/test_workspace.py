@@ -4,6 +4,7 @@
 import os
 import pathlib
 import re
+import shutil
 import signal
 import subprocess
 import time
@@ -144,3 +145,43 @@ def test_message_definitions_comment_every_field():
             if not stripped or stripped.startswith('#') or stripped == '---':
                 continue
             assert '#' in stripped, f'{path.name}:{number} has no comment: {stripped}'
+
+
+def test_no_rtps_packet_leaves_the_host(ros_env, tmp_path):
+    """Two talking nodes under a capture on every interface: no RTPS packet off loopback."""
+    tcpdump = shutil.which('tcpdump')
+    if tcpdump is None or os.geteuid() != 0:
+        pytest.skip('needs tcpdump and root (.ci/run installs tcpdump)')
+    pcap = tmp_path / 'offhost.pcap'
+    # RTPS messages start with the magic "RTPS" right after the UDP header.
+    rtps_off_loopback = ('udp and not (net 127.0.0.0/8 or host ::1) and '
+                         '(udp[8:4] = 0x52545053 or ip6[48:4] = 0x52545053)')
+    capture = subprocess.Popen([tcpdump, '-i', 'any', '-n', '-U', '-w', str(pcap),
+                                rtps_off_loopback], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE, text=True)
+    nodes = []
+    try:
+        time.sleep(1.0)  # tcpdump is listening
+        log = tmp_path / 'curiosity.log'
+        nodes.append(subprocess.Popen(['ros2', 'run', 'cozmo_bridge', 'bridge'], env=ros_env,
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        nodes.append(subprocess.Popen(['ros2', 'run', 'curiosity_core', 'curiosity'],
+                                      env=ros_env, stdout=log.open('w'),
+                                      stderr=subprocess.STDOUT))
+        assert _wait_for(log, TALK['curiosity'], 20), log.read_text()
+        time.sleep(3.0)  # several discovery announcement periods
+    finally:
+        for node in nodes:
+            node.send_signal(signal.SIGINT)
+        for node in nodes:
+            try:
+                node.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                node.kill()
+        time.sleep(0.5)
+        capture.send_signal(signal.SIGINT)
+        _, err = capture.communicate(timeout=10)
+    packets = subprocess.run([tcpdump, '-n', '-r', str(pcap)], capture_output=True,
+                             text=True).stdout.splitlines()
+    assert packets == [], 'DDS traffic left the host:\n' + '\n'.join(packets[:10])
+    assert 'listening on any' in err
