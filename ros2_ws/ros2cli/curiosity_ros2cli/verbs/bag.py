@@ -1,0 +1,6 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""Stub."""
+
+
+def add_command(commands):
+    """Stub."""
