@@ -67,8 +67,10 @@ if [ "$(cat "$VENV/.deps-stamp" 2>/dev/null)" != "$dep_hash" ]; then
   t0=$SECONDS
   for group in torch ros rest; do
     mapfile -t pkgs < <("$VPY" "$WS/venv_tools.py" group "$REQ" "$group")
-    say "installing group '$group' (${#pkgs[@]} packages)"
+    say "installing group '$group' (${#pkgs[@]} packages)..."
+    tg=$SECONDS
     pip_q install -q -c "$CON" "${pkgs[@]}"
+    say "  group '$group' done in $((SECONDS - tg)) s"
   done
   mapfile -t pkgs < <("$VPY" "$WS/venv_tools.py" group "$REQ" nodeps)
   pip_q install -q --no-deps -c "$CON" "${pkgs[@]}"
