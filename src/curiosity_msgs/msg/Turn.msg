@@ -15,6 +15,8 @@ uint64 seed                         # the run's seed, repeated on every turn so 
 MotorCommand goal                   # the motor goal the interest model chose
 bool goal_was_random                # true when epsilon-greedy drew a random leaf (exploration)
 MotorCommand executed               # what the robot reports it did (turns drift by up to 2 deg)
+RobotPose capture_pose              # pose when the frame was captured
+uint64 frame_index                  # index of the captured frame in the camera stream (pairs with GroundTruth)
 
 float32[] predicted_vector          # sensory vector the sensorimotor model (LWLR) predicted for the goal
 float32[] observed_vector           # sensory vector perception returned (-1s = nothing seen)
@@ -26,6 +28,10 @@ uint32 region_id                    # id of the interest-tree leaf the goal was 
 int32 category_id                   # stable category id of that leaf (-1 when unknown)
 float64 learning_progress           # learning progress of that leaf after the update
 uint32 region_count                 # number of leaves (categories) after the update
+
+float64 motion_time_s               # wall time of the motion action (goal sent to result)
+float64 perception_time_s           # wall time of the Perceive call
+float64 model_time_s                # wall time of the prediction and both model updates
 
 uint8 status                        # one of the STATUS_ constants above
 string status_message               # human-readable detail of a status other than STATUS_OK
