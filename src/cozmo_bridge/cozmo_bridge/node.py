@@ -1,59 +1,409 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The `bridge` node (minimal): declares its parameters and publishes the robot's pose.
+The `bridge` node: the robot (simulated arena or real Cozmo) behind topics and actions.
 
-The simulator, the camera stream and the motion actions come with the bridge issue; until then
-the robot stands at the arena's centre facing 0 deg, which is what this node reports.
+Publishes the camera on /cozmo/camera/image_raw (sensor_msgs/Image rgb8, reliable; paused while
+the robot moves), the pose on /cozmo/pose and, in the simulator, each frame's ground truth on
+/cozmo/ground_truth. Serves /cozmo/execute_motion (rotate, drive, capture, return) and
+/cozmo/recentre. The motion itself is cozmo_bridge.motion; this file only adapts it to ROS.
 """
 
+import math
 import sys
+import threading
+import time
 
-from curiosity_msgs.msg import RobotPose
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from builtin_interfaces.msg import Duration
+from curiosity_msgs.action import ExecuteMotion, Recentre
+from curiosity_msgs.msg import GroundTruth, MotorCommand, RobotPose
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
 import rclpy
-from rclpy.executors import ExternalShutdownException
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import Image
+
+from . import motion
+from .backend import BackendError, CubeNotFoundError
+from .sim.layout import default_layout_path, load_layout
 
 BACKENDS = ('sim', 'cozmo')
+FRAME_ID = 'cozmo_camera'
+# Images: the publisher is reliable, subscribers pick (perception uses sensor-data QoS).
+IMAGE_QOS = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
+                       history=HistoryPolicy.KEEP_LAST)
+GROUND_TRUTH_QOS = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE,
+                              history=HistoryPolicy.KEEP_LAST)
+
+
+def _float_range(low, high):
+    return [FloatingPointRange(from_value=float(low), to_value=float(high))]
+
+
+def _seconds(duration):
+    return duration.sec + duration.nanosec * 1e-9
+
+
+def _duration(seconds):
+    whole = int(seconds)
+    return Duration(sec=whole, nanosec=int((seconds - whole) * 1e9))
+
+
+def pose_msg(pose):
+    """Convert a sim.pose.Pose to curiosity_msgs/RobotPose."""
+    return RobotPose(x_mm=float(pose.x_mm), y_mm=float(pose.y_mm),
+                     heading_deg=float(pose.heading_deg))
+
+
+def image_msg(rgb, stamp, frame_id=FRAME_ID):
+    """Convert an H x W x 3 uint8 array to sensor_msgs/Image rgb8."""
+    msg = Image(height=rgb.shape[0], width=rgb.shape[1], encoding='rgb8', is_bigendian=0,
+                step=rgb.shape[1] * 3)
+    msg.header.stamp = stamp
+    msg.header.frame_id = frame_id
+    msg.data = rgb.tobytes()
+    return msg
+
+
+def ground_truth_msg(capture, header, frame_index):
+    """Build curiosity_msgs/GroundTruth for a simulator capture."""
+    msg = GroundTruth(header=header, frame_index=frame_index, pose=pose_msg(capture.pose))
+    msg.object_names = [item.name for item in capture.in_view]
+    msg.visible_fractions = [float(item.visible_fraction) for item in capture.in_view]
+    msg.image_area_fractions = [float(item.image_area_fraction) for item in capture.in_view]
+    return msg
 
 
 class BridgeNode(Node):
-    """Publishes /cozmo/pose at a fixed rate."""
+    """The robot bridge: camera, pose and ground-truth topics; motion and recentre actions."""
 
     def __init__(self):
         super().__init__('bridge')
+        self._declare_parameters()
+        backend_name = self.get_parameter('backend').value
+        if backend_name not in BACKENDS:
+            raise ValueError(f"parameter 'backend' is '{backend_name}'; "
+                             f'expected one of {BACKENDS}')
+        self._bounds = self._read_bounds()
+        # Everything that can fail is read before any publisher or server exists: a bad layout
+        # stops the node at start, never half-configured.
+        layout_file = self.get_parameter('layout_file').value or str(default_layout_path())
+        self._layout = load_layout(layout_file)
+        self._backend = self._make_backend(backend_name)
+        self._schedule = motion.RecentreSchedule(
+            self.get_parameter('recentre_every_n_turns').value)
+        self._busy = False
+        self._busy_lock = threading.Lock()
+        self._frame_index = 0
+        self._frame_lock = threading.Lock()
+
+        self._image_pub = self.create_publisher(Image, '/cozmo/camera/image_raw', IMAGE_QOS)
+        self._pose_pub = self.create_publisher(RobotPose, '/cozmo/pose', 10)
+        self._truth_pub = (self.create_publisher(GroundTruth, '/cozmo/ground_truth',
+                                                 GROUND_TRUTH_QOS)
+                           if backend_name == 'sim' else None)
+        actions = ReentrantCallbackGroup()
+        self._motion_server = ActionServer(
+            self, ExecuteMotion, '/cozmo/execute_motion', self._execute_motion,
+            goal_callback=self._on_motion_goal, cancel_callback=self._on_cancel,
+            callback_group=actions)
+        self._recentre_server = ActionServer(
+            self, Recentre, '/cozmo/recentre', self._execute_recentre,
+            goal_callback=self._on_recentre_goal, cancel_callback=self._on_cancel,
+            callback_group=actions)
+        self._stream_group = MutuallyExclusiveCallbackGroup()
+        self._camera_timer = None
+        self._set_camera_rate(self.get_parameter('camera_rate_hz').value)
+        self._pose_timer = self.create_timer(
+            1.0 / self.get_parameter('pose_rate_hz').value, self._publish_pose,
+            callback_group=MutuallyExclusiveCallbackGroup())
+        self.add_on_set_parameters_callback(self._validate_parameters)
+        self.add_post_set_parameters_callback(self._apply_parameters)
+        self.get_logger().info(
+            f"bridge up, back-end '{backend_name}'; layout {layout_file} "
+            f'({len(self._layout.objects)} objects); camera on /cozmo/camera/image_raw at '
+            f"{self.get_parameter('camera_rate_hz').value:g} Hz; publishing /cozmo/pose; "
+            'actions /cozmo/execute_motion and /cozmo/recentre')
+        self._publish_pose()
+
+    # -- parameters ---------------------------------------------------------------------------
+
+    def _declare_parameters(self):
         self.declare_parameter('backend', 'sim', ParameterDescriptor(
             description="robot back-end: 'sim' (the simulated arena) or 'cozmo' (Anki SDK)",
             additional_constraints='one of: ' + ', '.join(BACKENDS), read_only=True))
+        self.declare_parameter('layout_file', '', ParameterDescriptor(
+            description="arena layout YAML (objects, camera, noise); '' = the paper's arena",
+            read_only=True))
+        self.declare_parameter('seed', 0, ParameterDescriptor(
+            description='seed of every random choice of the simulator (drift, noise)',
+            integer_range=[IntegerRange(from_value=0, to_value=2**31 - 1)], read_only=True))
+        self.declare_parameter('camera_rate_hz', 15.0, ParameterDescriptor(
+            description='rate of /cozmo/camera/image_raw, Hz (Cozmo streams ~15); 0 = off',
+            floating_point_range=_float_range(0.0, 60.0)))
         self.declare_parameter('pose_rate_hz', 2.0, ParameterDescriptor(
-            description='rate of /cozmo/pose, Hz',
-            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=50.0)]))
-        backend = self.get_parameter('backend').value
-        if backend not in BACKENDS:
-            raise ValueError(f"parameter 'backend' is '{backend}'; expected one of {BACKENDS}")
-        self._pose = RobotPose(x_mm=0.0, y_mm=0.0, heading_deg=0.0)
-        self._publisher = self.create_publisher(RobotPose, '/cozmo/pose', 10)
-        self._timer = self.create_timer(1.0 / self.get_parameter('pose_rate_hz').value,
-                                        self._publish_pose)
-        self.get_logger().info(f"bridge up, back-end '{backend}'; publishing /cozmo/pose")
+            description='rate of /cozmo/pose, Hz (also published after every motion)',
+            floating_point_range=_float_range(0.1, 50.0), read_only=True))
+        self.declare_parameter('recentre_every_n_turns', 5, ParameterDescriptor(
+            description='recentre (dock on the cube) after every n-th turn; 0 = never '
+                        '(the paper: 5)',
+            integer_range=[IntegerRange(from_value=0, to_value=10000)]))
+        self.declare_parameter('rotation_bounds_deg', [-180.0, 180.0], ParameterDescriptor(
+            description='motor bounds of rotation_deg [low, high]; goals outside are rejected'))
+        self.declare_parameter('distance_bounds_mm', [-80.0, 80.0], ParameterDescriptor(
+            description='motor bounds of distance_mm [low, high]; goals outside are rejected'))
+        self.declare_parameter('default_time_allowance_s', 60.0, ParameterDescriptor(
+            description='time allowance of a goal that gives 0, seconds',
+            floating_point_range=_float_range(0.1, 3600.0)))
+        self.declare_parameter('time_scale', 0.0, ParameterDescriptor(
+            description='sim: 0 = motions are instant; 1 = as long as on the robot',
+            floating_point_range=_float_range(0.0, 10.0), read_only=True))
+        self.declare_parameter('sim_noise', True, ParameterDescriptor(
+            description='sim: lighting and sensor noise on the frames', read_only=True))
+        self.declare_parameter('cozmo_exposure_ms', 0.0, ParameterDescriptor(
+            description='cozmo: manual camera exposure, ms; 0 = auto exposure',
+            floating_point_range=_float_range(0.0, 100.0), read_only=True))
+        self.declare_parameter('cozmo_gain', 1.0, ParameterDescriptor(
+            description='cozmo: manual camera gain (with cozmo_exposure_ms > 0)',
+            floating_point_range=_float_range(0.0, 4.0), read_only=True))
+
+    @staticmethod
+    def _bounds_problem(name, value):
+        if len(value) != 2 or not all(math.isfinite(v) for v in value) or value[0] > value[1]:
+            return f"parameter '{name}' is {list(value)}; expected [low, high] with low <= high"
+        return None
+
+    def _read_bounds(self):
+        values = {}
+        for name in ('rotation_bounds_deg', 'distance_bounds_mm'):
+            value = list(self.get_parameter(name).value)
+            problem = self._bounds_problem(name, value)
+            if problem:
+                raise ValueError(problem)
+            values[name] = tuple(float(v) for v in value)
+        return motion.MotorBounds(values['rotation_bounds_deg'], values['distance_bounds_mm'])
+
+    def _validate_parameters(self, parameters):
+        for parameter in parameters:
+            if parameter.name in ('rotation_bounds_deg', 'distance_bounds_mm'):
+                problem = self._bounds_problem(parameter.name, list(parameter.value or []))
+                if problem:
+                    return SetParametersResult(successful=False, reason=problem)
+        return SetParametersResult(successful=True)
+
+    def _apply_parameters(self, parameters):
+        for parameter in parameters:
+            if parameter.name == 'camera_rate_hz':
+                self._set_camera_rate(parameter.value)
+            elif parameter.name == 'recentre_every_n_turns':
+                self._schedule.every_n_turns = parameter.value
+            elif parameter.name in ('rotation_bounds_deg', 'distance_bounds_mm'):
+                self._bounds = self._read_bounds()
+
+    def _set_camera_rate(self, rate_hz):
+        if self._camera_timer is not None:
+            self.destroy_timer(self._camera_timer)
+            self._camera_timer = None
+        if rate_hz > 0:
+            self._camera_timer = self.create_timer(1.0 / rate_hz, self._stream,
+                                                   callback_group=self._stream_group)
+
+    def _make_backend(self, name):
+        seed = self.get_parameter('seed').value
+        if name == 'sim':
+            from .sim.backend import SimBackend
+            return SimBackend(self._layout, seed=seed,
+                              time_scale=self.get_parameter('time_scale').value,
+                              noise=self.get_parameter('sim_noise').value)
+        from .cozmo_sdk.backend import connect_cozmo
+        try:
+            return connect_cozmo(self._layout,
+                                 exposure_ms=self.get_parameter('cozmo_exposure_ms').value,
+                                 gain=self.get_parameter('cozmo_gain').value,
+                                 logger=self.get_logger())
+        except BackendError as error:
+            raise ValueError(f'cozmo back-end: {error}') from None
+
+    # -- topics -------------------------------------------------------------------------------
 
     def _publish_pose(self):
-        self._publisher.publish(self._pose)
+        try:
+            self._pose_pub.publish(pose_msg(self._backend.pose()))
+        except BackendError as error:
+            self.get_logger().warning(f'pose unavailable: {error}', throttle_duration_sec=5.0)
+
+    def _publish_frame(self, capture):
+        """Publish a capture on the camera topic (and its ground truth); return the Image."""
+        with self._frame_lock:
+            index = self._frame_index
+            self._frame_index += 1
+        image = image_msg(capture.rgb, self.get_clock().now().to_msg())
+        self._image_pub.publish(image)
+        if self._truth_pub is not None and capture.in_view is not None:
+            self._truth_pub.publish(ground_truth_msg(capture, image.header, index))
+        return image
+
+    def _stream(self):
+        if self._busy:
+            return      # paused while the robot moves: the frames would be blurred
+        try:
+            capture = self._backend.stream_frame()
+        except BackendError as error:
+            self.get_logger().warning(f'camera: {error}', throttle_duration_sec=5.0)
+            return
+        if capture is not None and not self._busy:
+            self._publish_frame(capture)
+
+    # -- actions ------------------------------------------------------------------------------
+
+    def _claim(self, what):
+        with self._busy_lock:
+            if self._busy:
+                self.get_logger().warning(f'{what} rejected: the robot is busy with another goal')
+                return False
+            self._busy = True
+            return True
+
+    def _release(self):
+        with self._busy_lock:
+            self._busy = False
+
+    def _on_motion_goal(self, goal):
+        command = goal.command
+        reason = self._bounds.check(command.rotation_deg, command.distance_mm)
+        if reason is not None:
+            self.get_logger().warning(f'motion goal rejected: {reason}')
+            return GoalResponse.REJECT
+        return GoalResponse.ACCEPT if self._claim('motion goal') else GoalResponse.REJECT
+
+    def _on_recentre_goal(self, goal):
+        return GoalResponse.ACCEPT if self._claim('recentre goal') else GoalResponse.REJECT
+
+    def _on_cancel(self, goal_handle):
+        return CancelResponse.ACCEPT
+
+    def _allowance(self, duration):
+        seconds = _seconds(duration)
+        return seconds if seconds > 0 else self.get_parameter('default_time_allowance_s').value
+
+    def _execute_motion(self, goal_handle):
+        try:
+            return self._run_motion(goal_handle)
+        finally:
+            self._release()
+            self._publish_pose()
+
+    def _run_motion(self, goal_handle):
+        goal = goal_handle.request
+        phase_msg = ExecuteMotion.Feedback()
+
+        def feedback(phase, rotated, driven, fraction):
+            phase_msg.phase, phase_msg.rotated_deg = phase, float(rotated)
+            phase_msg.driven_mm, phase_msg.phase_fraction = float(driven), float(fraction)
+            goal_handle.publish_feedback(phase_msg)
+
+        outcome = motion.execute_motion(
+            self._backend, goal.command.rotation_deg, goal.command.distance_mm,
+            goal.return_to_centre, bounds=self._bounds, feedback=feedback,
+            cancelled=lambda: goal_handle.is_cancel_requested,
+            time_allowance_s=self._allowance(goal.time_allowance), schedule=self._schedule)
+        result = ExecuteMotion.Result(
+            error_code=outcome.error_code, error_msg=outcome.error_msg,
+            capture_pose=pose_msg(outcome.capture_pose), final_pose=pose_msg(outcome.final_pose),
+            executed=MotorCommand(rotation_deg=float(outcome.rotated_deg),
+                                  distance_mm=float(outcome.driven_mm)),
+            total_elapsed_time=_duration(outcome.elapsed_s))
+        if outcome.capture is not None:
+            result.frame = self._publish_frame(outcome.capture)
+        if outcome.recentred:
+            self.get_logger().info('recentred (every '
+                                   f'{self._schedule.every_n_turns} turns)')
+        if outcome.error_code == motion.ERROR_NONE:
+            goal_handle.succeed()
+        elif outcome.error_code == motion.ERROR_CANCELED and goal_handle.is_cancel_requested:
+            goal_handle.canceled()
+        else:
+            self.get_logger().warning(f'motion aborted: {outcome.error_msg}')
+            goal_handle.abort()
+        return result
+
+    def _execute_recentre(self, goal_handle):
+        start = time.monotonic()
+        result = Recentre.Result()
+        try:
+            allowance = self._allowance(goal_handle.request.time_allowance)
+            before = self._backend.pose()
+            feedback = Recentre.Feedback(heading_error_deg=float(before.heading_deg),
+                                         distance_error_mm=math.hypot(before.x_mm, before.y_mm))
+            goal_handle.publish_feedback(feedback)
+            if goal_handle.is_cancel_requested:
+                result.error_code, result.error_msg = (Recentre.Result.ERROR_CANCELED,
+                                                       'the client cancelled the recentre')
+            else:
+                before, after = self._backend.recentre(
+                    goal_handle.request.use_cube,
+                    stop=lambda: time.monotonic() - start > allowance)
+                self._schedule.reset()
+                result.pose_before, result.pose_after = pose_msg(before), pose_msg(after)
+                goal_handle.publish_feedback(Recentre.Feedback(
+                    heading_error_deg=float(after.heading_deg),
+                    distance_error_mm=math.hypot(after.x_mm, after.y_mm)))
+                if time.monotonic() - start > allowance:
+                    result.error_code = Recentre.Result.ERROR_TIMEOUT
+                    result.error_msg = f'time allowance of {allowance:g} s exceeded'
+        except CubeNotFoundError as error:
+            result.error_code, result.error_msg = Recentre.Result.ERROR_CUBE_NOT_FOUND, str(error)
+        except BackendError as error:
+            result.error_code, result.error_msg = Recentre.Result.ERROR_ROBOT, str(error)
+        finally:
+            self._release()
+            self._publish_pose()
+        result.total_elapsed_time = _duration(time.monotonic() - start)
+        if result.error_code == Recentre.Result.ERROR_NONE:
+            goal_handle.succeed()
+        elif result.error_code == Recentre.Result.ERROR_CANCELED:
+            goal_handle.canceled()
+        else:
+            self.get_logger().warning(f'recentre failed: {result.error_msg}')
+            goal_handle.abort()
+        return result
+
+    def destroy_node(self):
+        """Release the robot, then the action servers and the node."""
+        backend = getattr(self, '_backend', None)
+        if backend is not None:
+            backend.close()
+        # An action server left to destroy_node keeps its child logger on rosout, and the last
+        # log line after Ctrl-C would fail to publish there.
+        for server in (getattr(self, '_motion_server', None),
+                       getattr(self, '_recentre_server', None)):
+            if server is not None:
+                server.destroy()
+        super().destroy_node()
 
 
 def main(args=None):
     """Run the node until Ctrl-C."""
     rclpy.init(args=args)
     node = None
+    executor = None
     try:
         node = BridgeNode()
-        rclpy.spin(node)
+        # Threads: the stream keeps publishing and cancel requests arrive while a goal runs.
+        executor = MultiThreadedExecutor(num_threads=4)
+        executor.add_node(node)
+        executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except ValueError as error:
         print(f'bridge: {error}', file=sys.stderr)
         return 2
     finally:
+        if executor is not None:
+            executor.shutdown(timeout_sec=1.0)
         if node is not None:
             node.destroy_node()
             # After Ctrl-C the context is gone: log through the plain logger, not rosout.
