@@ -15,8 +15,9 @@ pipeline end to end. Every line says where its weights came from:
 - architecture: the published architecture (CLIP ViT-B/32, DINOv2-small, SAM ViT-B) with
   random weights, saved and loaded back through the back-end's loader; the time is that of the
   real model, the vectors are meaningless;
-- toy: a generated one-convolution darknet net (no YOLOv4 .cfg ships offline): the time says
-  nothing about YOLOv4, only about this back-end's overhead.
+- toy: a generated two-convolution darknet net at 64x64 (no YOLOv4 .cfg/.weights ship
+  offline), run through OpenCV DNN like a real one: the time is no YOLOv4 figure, only this
+  back-end's overhead (blob, forward, decoding, NMS).
 """
 
 import argparse
@@ -27,6 +28,7 @@ import sys
 import tempfile
 import time
 
+import cv2
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -106,7 +108,7 @@ def main():
     args = parser.parse_args()
 
     import torch
-    from conftest import DARK_FINDER_CFG, dark_finder_weights, TINY_SAM
+    from conftest import TINY_SAM, TINY_YOLO_CFG, tiny_yolo_weights
     torch.set_num_threads(args.threads)
     print(f'perception bench: {args.frames} synthetic 320x240 frames, torch {torch.__version__} '
           f'on {args.device}, {torch.get_num_threads()} thread(s), {os.cpu_count()} CPUs, '
@@ -127,13 +129,15 @@ def main():
             cfg, weights, kind = args.yolo_cfg, args.yolo_weights, 'real'
         else:
             cfg, weights, kind = tmp / 'toy.cfg', tmp / 'toy.weights', 'toy'
-            cfg.write_text(DARK_FINDER_CFG)
-            weights.write_bytes(dark_finder_weights())
+            cfg.write_text(TINY_YOLO_CFG)
+            weights.write_bytes(tiny_yolo_weights())
         yolo = Perception.from_config(PerceptionConfig(
             detector='yolo', embedder='presence', yolo_cfg=str(cfg), yolo_weights=str(weights),
             **base))
-        report('detector yolo', timed(yolo.detector.detect, inputs), kind,
-               f'{yolo.detector.model.width}x{yolo.detector.model.height} input')
+        report('detector yolo (OpenCV DNN)', timed(yolo.detector.detect, inputs),
+               kind + (' (no YOLOv4 figure)' if kind == 'toy' else ''),
+               f'{yolo.detector.width}x{yolo.detector.height} input, '
+               f'{cv2.getNumThreads()} OpenCV thread(s)')
 
         from segment_anything.build_sam import _build_sam
         from perception import sam

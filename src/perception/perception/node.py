@@ -55,7 +55,8 @@ PARAMETERS = {
                  dict(additional_constraints='one of: ' + ', '.join(DETECTORS))),
     'embedder': ('efficientnet', 'image embedder back-end',
                  dict(additional_constraints='one of: ' + ', '.join(EMBEDDERS))),
-    'device': ('cpu', "torch device of the model back-ends: 'cpu' or 'cuda' ('cuda:N')", {}),
+    'device': ('cpu', "device of the model back-ends (torch; OpenCV DNN for yolo): 'cpu' or "
+               "'cuda' ('cuda:N')", {}),
     'threshold': (40.0, 'threshold detector: colour distance (8-bit RGB) from the arena white '
                   'above which a pixel is an object', dict(floating_point_range=_float_range(
                       1.0, 442.0))),

@@ -58,24 +58,38 @@ def tiny_sam(tmp_path_factory):
 
 
 def darknet_weights(arrays, major=0, minor=2):
-    """Return the bytes of a darknet .weights file holding ``arrays`` in order."""
+    """
+    Return the bytes of a darknet .weights file holding ``arrays`` in order.
+
+    The header is major, minor, revision (int32) and the images seen, 64-bit from version 0.2
+    on and 32-bit before, as darknet writes it and OpenCV's importer reads it.
+    """
     header = np.array([major, minor, 0], np.int32).tobytes()
     seen = np.array([0], np.uint64 if major * 10 + minor >= 2 else np.int32).tobytes()
     return header + seen + b''.join(np.asarray(a, np.float32).tobytes() for a in arrays)
 
 
-# A one-convolution YOLO: 8x8-pixel cells of a 64x64 input, 3 anchors, 1 class. Anchor 0's
-# objectness rises with the cell's darkness, so the darkest region of a white frame wins.
-DARK_FINDER_CFG = """[net]
+# A two-convolution YOLO on 8x8-pixel cells of a 64x64 input, 3 anchors, 1 class. The first
+# convolution (batch-normalised) measures each cell's darkness, the second turns it into anchor
+# 0's objectness logit, so the darkest region of a white frame wins.
+TINY_YOLO_CFG = """[net]
 width=64
 height=64
 channels=3
 
 [convolutional]
-filters=18
+batch_normalize=1
+filters=1
 size=8
 stride=8
 pad=0
+activation=linear
+
+[convolutional]
+filters=18
+size=1
+stride=1
+pad=1
 activation=linear
 
 [yolo]
@@ -84,23 +98,37 @@ anchors=16,16, 24,24, 32,32
 classes=1
 num=3
 """
+CLASS_LOGIT = 5.0       # the one class is always likely: sigmoid(5) = 0.9933
 
 
-def dark_finder_weights():
-    """Return the weights of DARK_FINDER_CFG (biases, then conv weights)."""
-    bias = np.zeros(18, np.float32)
-    weight = np.zeros((18, 3, 8, 8), np.float32)
-    bias[[10, 16]] = -10.0          # anchors 1 and 2: never an object
-    bias[[5, 11, 17]] = 5.0         # the one class is always likely
-    weight[4] = -20.0 / weight[4].size
-    bias[4] = 10.0                  # objectness logit = 10 - 20 x mean brightness of the cell
-    return darknet_weights([bias, weight])
+def tiny_yolo_logit(brightness, objectness_bias=0.0):
+    """Return anchor 0's objectness logit of a cell of mean ``brightness`` in [0, 1]."""
+    return 10.0 - 20.0 * brightness + objectness_bias
+
+
+def tiny_yolo_weights(objectness_bias=0.0, **header):
+    """
+    Return the weights of TINY_YOLO_CFG in the order OpenCV reads them.
+
+    Convolution 0: bias, bn scale, rolling mean, rolling variance, then its 1x3x8x8 weights;
+    it gives -mean brightness, normalised to (0.5 - brightness) x 10. Convolution 1 (no batch
+    norm): its 18 biases, then its 18x1x1x1 weights; anchor 0's objectness is 2 x that.
+    """
+    bias, scale, mean, variance = [0.0], [1.0], [-0.5], [0.01]
+    darkness = np.full((1, 3, 8, 8), -1.0 / 192)
+    head_bias = np.zeros(18)
+    head_bias[[10, 16]] = -20.0             # anchors 1 and 2: never an object
+    head_bias[[5, 11, 17]] = CLASS_LOGIT
+    head_bias[4] = objectness_bias
+    head = np.zeros((18, 1, 1, 1))
+    head[4] = 2.0
+    return darknet_weights([bias, scale, mean, variance, darkness, head_bias, head], **header)
 
 
 @pytest.fixture
-def dark_finder(tmp_path):
-    """Return (cfg, weights) paths of the dark-finding YOLO."""
-    cfg, weights = tmp_path / 'dark.cfg', tmp_path / 'dark.weights'
-    cfg.write_text(DARK_FINDER_CFG)
-    weights.write_bytes(dark_finder_weights())
+def tiny_yolo(tmp_path):
+    """Return (cfg, weights) paths of the tiny YOLO."""
+    cfg, weights = tmp_path / 'tiny.cfg', tmp_path / 'tiny.weights'
+    cfg.write_text(TINY_YOLO_CFG)
+    weights.write_bytes(tiny_yolo_weights())
     return str(cfg), str(weights)

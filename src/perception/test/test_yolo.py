@@ -1,156 +1,88 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""The darknet reader and the YOLO detector, on generated .cfg/.weights files."""
+"""The YOLO detector through OpenCV DNN, on generated darknet .cfg/.weights files."""
 
-from conftest import darknet_weights
+from conftest import (CLASS_LOGIT, darknet_weights, TINY_YOLO_CFG, tiny_yolo_logit,
+                      tiny_yolo_weights)
+import cv2
 import numpy as np
 from perception.checkpoints import CheckpointError
-from perception.darknet import build, DarknetError, parse_cfg
 from perception.pipeline import Perception, PerceptionConfig
 from perception.synthetic import arena_frame, iou
 from perception.yolo import YoloDetector
 import pytest
-import torch
-
-# The layer types of YOLOv4 / YOLOv4-tiny: bn + mish/leaky convs, grouped route, SPP maxpools,
-# shortcut, upsample and two yolo heads with scale_x_y.
-V4_LIKE_CFG = """[net]
-width=32
-height=32
-channels=3
-
-[convolutional]
-batch_normalize=1
-filters=8
-size=3
-stride=2
-pad=1
-activation=mish
-
-[route]
-layers=-1
-groups=2
-group_id=1
-
-[convolutional]
-batch_normalize=1
-filters=8
-size=3
-stride=1
-pad=1
-activation=leaky
-
-[shortcut]
-from=-3
-activation=linear
-
-[maxpool]
-size=5
-stride=1
-
-[route]
-layers=-1,-2
-
-[maxpool]
-size=2
-stride=2
-
-[convolutional]
-filters=18
-size=1
-stride=1
-pad=1
-activation=linear
-
-[yolo]
-mask=0,1,2
-anchors=4,4, 8,8, 12,12, 16,16, 20,20, 24,24
-classes=1
-num=6
-scale_x_y=1.05
-
-[route]
-layers=-4
-
-[upsample]
-stride=2
-
-[convolutional]
-filters=18
-size=1
-stride=1
-pad=1
-activation=logistic
-
-[yolo]
-mask=3,4,5
-anchors=4,4, 8,8, 12,12, 16,16, 20,20, 24,24
-classes=1
-num=6
-"""
-# Floats per convolution: bn conv 8x3x3x3 (+4x8), grouped-route conv 8x4x3x3 (+4x8),
-# head 1x1 18x16 (+18), head 1x1 18x16 (+18).
-V4_FLOATS = (8 * 27 + 32) + (8 * 36 + 32) + (18 * 16 + 18) + (18 * 16 + 18)
 
 
-def test_yolov4_layer_types_build_run_and_use_every_weight():
-    rng = np.random.default_rng(0)
-    # Positive floats throughout keep the batch-norm variances valid.
-    model = build(V4_LIKE_CFG, darknet_weights([rng.uniform(0.01, 0.2, V4_FLOATS)]))
-    rows = model(torch.rand(1, 3, 32, 32))
-    # Heads at 8x8 (after the stride-2 conv and maxpool) and 32x32 (the 16x16 route,
-    # upsampled), 3 anchors each, rows of 5 + 1 numbers.
-    assert rows.shape == (3 * 8 * 8 + 3 * 32 * 32, 6)
-    assert torch.isfinite(rows).all() and ((rows[:, 4:] >= 0) & (rows[:, 4:] <= 1)).all()
-    with pytest.raises(DarknetError, match='belongs to another network'):
-        build(V4_LIKE_CFG, darknet_weights([rng.uniform(0.01, 0.2, V4_FLOATS + 1)]))
-    with pytest.raises(DarknetError, match='too short'):
-        build(V4_LIKE_CFG, darknet_weights([rng.uniform(0.01, 0.2, V4_FLOATS - 1)]))
+def sigmoid(x):
+    return 1.0 / (1.0 + np.exp(-x))
 
 
-def test_batch_norm_is_folded_as_darknet_computes_it():
-    cfg = '[net]\nwidth=8\nheight=8\n\n[convolutional]\nbatch_normalize=1\nfilters=1\n' \
-          'size=1\nstride=1\npad=1\nactivation=linear\n'
-    bias, scale, mean, variance, weight = 0.5, 2.0, 0.25, 4.0, 3.0
-    model = build(cfg, darknet_weights([[bias], [scale], [mean], [variance], [weight] * 3]))
-    out = model.convs['0'](torch.full((1, 3, 2, 2), 0.1))
-    expected = (3 * weight * 0.1 - mean) / (np.sqrt(variance) + 1e-6) * scale + bias
-    assert torch.allclose(out, torch.full_like(out, expected))
+def write(tmp_path, cfg=TINY_YOLO_CFG, weights=None, name='net'):
+    """Write a .cfg/.weights pair (the tiny YOLO's weights unless given); return the paths."""
+    cfg_path, weights_path = tmp_path / f'{name}.cfg', tmp_path / f'{name}.weights'
+    cfg_path.write_text(cfg)
+    weights_path.write_bytes(tiny_yolo_weights() if weights is None else weights)
+    return str(cfg_path), str(weights_path)
 
 
-def test_old_header_with_a_32_bit_seen_counter_is_read():
-    cfg = '[net]\nwidth=8\nheight=8\n\n[convolutional]\nfilters=1\nsize=1\nactivation=linear\n'
-    build(cfg, darknet_weights([[0.0], [1.0] * 3], major=0, minor=1))
+def one_grey_cell(grey):
+    """
+    Return a white 320x256 frame whose network cell (row 3, column 4) is ``grey``.
+
+    320x256 is 5 x 4 times the 64x64 input, so the cell's 40x32 pixels resize exactly onto it.
+    """
+    frame = np.full((256, 320, 3), 255, np.uint8)
+    frame[96:128, 160:200] = grey
+    return frame
 
 
-@pytest.mark.parametrize('text,message', [
-    ('[convolutional]\nfilters=1\n', r'first section must be \[net\]'),
-    ('[net]\n\n[dropout]\n', r'\[dropout\] is not supported'),
-    ('[net]\nfilters\n', 'expected \\[section\\] or key=value'),
-    ('[net]\n\n[convolutional]\nfilters=2\nactivation=gelu\n', "activation 'gelu'"),
-])
-def test_bad_cfg_files_are_errors_that_say_where(text, message):
-    with pytest.raises(DarknetError, match=message):
-        build(text, darknet_weights([]))
-    if 'first section' in message:
-        with pytest.raises(DarknetError):
-            parse_cfg(text)
-
-
-def test_yolo_keeps_the_most_confident_box(dark_finder):
-    detector = YoloDetector(*dark_finder, confidence=0.5)
+def test_a_dark_object_gives_one_box_on_it_inside_the_frame(tiny_yolo):
+    detector = YoloDetector(*tiny_yolo, confidence=0.5)
+    assert (detector.width, detector.height) == (64, 64)
     frame, truth = arena_frame(np.random.default_rng(0), 'flower.jpg', (230, 150), (90, 90))
     detection = detector.detect(frame)
     assert detection is not None and detection.confidence > 0.9
-    assert iou(detection.box, truth) > 0.2
     x, y, w, h = detection.box
+    assert 0 <= x and 0 <= y and x + w <= frame.shape[1] and y + h <= frame.shape[0]
+    assert iou(detection.box, truth) > 0.2
     assert truth[0] <= x + w / 2 <= truth[0] + truth[2]
     assert truth[1] <= y + h / 2 <= truth[1] + truth[3]
+    assert detection.mask.sum() == w * h        # a box detector's mask is its box
     assert detector.detect(arena_frame(np.random.default_rng(0), None)[0]) is None
 
 
-def test_yolo_with_clip_plus_gives_519_or_the_minus_one_vector(dark_finder, models):
-    config = PerceptionConfig(detector='yolo', embedder='clip', yolo_cfg=dark_finder[0],
-                              yolo_weights=dark_finder[1], yolo_confidence=0.5,
+def test_confidence_is_objectness_times_class_probability_and_the_box_is_the_anchor(tiny_yolo):
+    grey = 140
+    expected = sigmoid(tiny_yolo_logit(grey / 255)) * sigmoid(CLASS_LOGIT)
+    assert 0.2 < expected < 0.9                 # neither saturated nor under OpenCV's thresh
+    detection = YoloDetector(*tiny_yolo, confidence=0.1).detect(one_grey_cell(grey))
+    assert detection.confidence == pytest.approx(expected, abs=2e-3)
+    # Cell centre ((4 + 0.5) / 8 x 320, (3 + 0.5) / 8 x 256); anchor 16x16 of 64 = 1/4 frame.
+    assert detection.box == (140, 80, 80, 64)
+    assert YoloDetector(*tiny_yolo, confidence=expected + 0.01).detect(
+        one_grey_cell(grey)) is None
+
+
+def test_scores_under_the_yolo_layers_own_threshold_are_zero_in_opencv(tiny_yolo):
+    # A score of ~0.1 is under the [yolo] layer's default thresh=0.2: OpenCV zeroes it.
+    grey = 156
+    assert 0.05 < sigmoid(tiny_yolo_logit(grey / 255)) < 0.2
+    assert YoloDetector(*tiny_yolo, confidence=0.0).detect(one_grey_cell(grey)) is None
+
+
+def test_a_strongly_negative_objectness_bias_sees_nothing_the_minus_one_vector(tmp_path):
+    cfg, weights = write(tmp_path, weights=tiny_yolo_weights(objectness_bias=-40.0))
+    perception = Perception.from_config(PerceptionConfig(
+        detector='yolo', embedder='presence', yolo_cfg=cfg, yolo_weights=weights,
+        yolo_confidence=0.0))
+    frame = arena_frame(np.random.default_rng(0), 'flower.jpg', (230, 150), (90, 90))[0]
+    seen = perception.perceive(frame)
+    assert not seen.object_present and seen.vector.tolist() == [-1.0]
+    assert perception.perceive(one_grey_cell(0)).detection is None
+
+
+def test_yolo_with_clip_plus_gives_519_or_the_minus_one_vector(tiny_yolo, models):
+    config = PerceptionConfig(detector='yolo', embedder='clip', yolo_cfg=tiny_yolo[0],
+                              yolo_weights=tiny_yolo[1], yolo_confidence=0.5,
                               clip_model=str(models / 'clip'))
     perception = Perception.from_config(config)
     rng = np.random.default_rng(1)
@@ -161,16 +93,59 @@ def test_yolo_with_clip_plus_gives_519_or_the_minus_one_vector(dark_finder, mode
     assert not empty.object_present and empty.vector.tolist() == [-1.0] * 519
 
 
-def test_missing_or_wrong_yolo_files_name_parameter_path_and_files(dark_finder, tmp_path):
-    cfg, weights = dark_finder
+def test_an_old_header_with_a_32_bit_seen_counter_loads(tmp_path):
+    cfg, weights = write(tmp_path, weights=tiny_yolo_weights(major=0, minor=1))
+    assert YoloDetector(cfg, weights).detect(one_grey_cell(0)).box == (140, 80, 80, 64)
+
+
+def test_missing_files_name_parameter_path_and_files(tiny_yolo, tmp_path):
+    cfg, weights = tiny_yolo
     missing = str(tmp_path / 'yolov4.weights')
     with pytest.raises(CheckpointError) as error:
         YoloDetector(cfg, missing)
     assert "'yolo_weights'" in str(error.value) and missing in str(error.value)
     assert 'darknet weights' in str(error.value) and 'no such file' in str(error.value)
-    with pytest.raises(CheckpointError, match="'yolo_cfg' is ''.*no path given"):
+    with pytest.raises(CheckpointError, match="'yolo_cfg' is ''.*no path given.*yolov4.cfg"):
         YoloDetector('', weights)
-    short = tmp_path / 'short.weights'
-    short.write_bytes(darknet_weights([np.zeros(5)]))
-    with pytest.raises(CheckpointError, match="'yolo_weights'.*too short"):
-        YoloDetector(cfg, str(short))
+    with pytest.raises(CheckpointError, match="'yolo_cfg'.*is a folder"):
+        YoloDetector(str(tmp_path), weights)
+
+
+@pytest.mark.parametrize('cut,message', [
+    (-4, 'truncated'), (-200, 'truncated'), (8, 'longer'), ('header only', 'truncated')])
+def test_weights_of_the_wrong_length_name_the_weights_file(tmp_path, cut, message):
+    full = tiny_yolo_weights()
+    data = full[:19] if cut == 'header only' else full[:cut] if cut < 0 else full + b'\0' * cut
+    cfg, weights = write(tmp_path, weights=data)
+    with pytest.raises(CheckpointError) as error:
+        YoloDetector(cfg, weights)
+    text = str(error.value)
+    assert f"'yolo_weights' is '{weights}'" in text and message in text
+    assert 'needs 232 float32' in text and cfg in text     # bn conv 4 + 192, head 18 + 18
+
+
+@pytest.mark.parametrize('cfg,message', [
+    (TINY_YOLO_CFG.replace('[yolo]', '[dropoutx]'), 'cannot read.*Unknown layer type: dropoutx'),
+    (TINY_YOLO_CFG.replace('filters=18', 'filters=12'), 'cannot run this network.*classes'),
+    (TINY_YOLO_CFG.split('[yolo]')[0], 'no YOLO detections'),
+])
+def test_networks_opencv_rejects_are_clear_errors_not_cv2_errors(tmp_path, cfg, message):
+    filters = 12 if 'filters=12' in cfg else 18
+    weights = darknet_weights([np.full(4, 0.5), np.zeros(192), np.zeros(filters * 2)])
+    cfg_path, weights_path = write(tmp_path, cfg=cfg, weights=weights)
+    with pytest.raises(CheckpointError, match=f"'yolo_cfg' is '{cfg_path}'.*{message}") as error:
+        YoloDetector(cfg_path, weights_path)
+    assert not isinstance(error.value, cv2.error)
+
+
+def test_bad_device_and_confidence_name_the_parameter(tiny_yolo):
+    with pytest.raises(ValueError, match="'device' is 'tpu'"):
+        YoloDetector(*tiny_yolo, device='tpu')
+    with pytest.raises(ValueError, match="'yolo_confidence' is 1.5"):
+        YoloDetector(*tiny_yolo, confidence=1.5)
+    if cv2.cuda.getCudaEnabledDeviceCount() > 0 and cv2.dnn.DNN_TARGET_CUDA in \
+            cv2.dnn.getAvailableTargets(cv2.dnn.DNN_BACKEND_CUDA):
+        assert YoloDetector(*tiny_yolo, device='cuda').detect(one_grey_cell(0)) is not None
+    else:
+        with pytest.raises(ValueError, match="'device' is 'cuda'.*no CUDA DNN backend"):
+            YoloDetector(*tiny_yolo, device='cuda')
