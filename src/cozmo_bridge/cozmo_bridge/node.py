@@ -395,7 +395,9 @@ def main(args=None):
         # Threads: the stream keeps publishing and cancel requests arrive while a goal runs.
         executor = MultiThreadedExecutor(num_threads=4)
         executor.add_node(node)
-        executor.spin()
+        # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.2)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except ValueError as error:
