@@ -20,11 +20,13 @@ NODES = [
     ('curiosity_core', 'recorder', r'recorder up'),
     ('grounding', 'wac', r'wac up'),
 ]
-# Lines that show the nodes talking over DDS, each in the log of the node that heard it.
+# Lines that show the nodes talking over DDS, each in the log of the node that heard it. The
+# tree is latched with depth 1 and the loop runs at once, so a late joiner may first see a later
+# turn than 0.
 TALK = {
-    'curiosity': r'bridge is up: robot at \(0 mm, 0 mm\)',
-    'recorder': r'interest tree at turn 0: 1 regions, 1 categories',
-    'wac': r'categories at turn 0: \[0\]',
+    'curiosity': r'bridge is up: robot at \(-?\d+ mm, -?\d+ mm\)',
+    'recorder': r'interest tree at turn \d+: \d+ regions, \d+ categories',
+    'wac': r'categories at turn \d+: \[[\d, ]+\]',
 }
 
 

@@ -1,4 +1,6 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+import glob
+
 from setuptools import find_packages, setup
 
 package_name = 'curiosity_core'
@@ -10,8 +12,9 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', sorted(glob.glob('config/*.yaml'))),
     ],
-    install_requires=['setuptools'],
+    install_requires=['setuptools', 'numpy', 'scipy'],
     zip_safe=True,
     maintainer='Curious Cozmo maintainers',
     maintainer_email='maintainers@curious-cozmo.invalid',
@@ -20,7 +23,7 @@ setup(
         ' and the turn recorder.'),
     license='Apache-2.0',
     # colcon runs pytest itself; `tests_require` would make it run 0 tests on setuptools >= 72.
-    extras_require={'test': ['pytest']},
+    extras_require={'test': ['pytest', 'hypothesis']},
     entry_points={
         'console_scripts': [
             'curiosity = curiosity_core.node:main',

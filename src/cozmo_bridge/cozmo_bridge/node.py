@@ -97,6 +97,8 @@ class BridgeNode(Node):
             self.get_parameter('recentre_every_n_turns').value)
         self._busy = False
         self._busy_lock = threading.Lock()
+        # Set on Ctrl-C: a running motion stops at its next step instead of outliving the node.
+        self.stopping = threading.Event()
         self._frame_index = 0
         self._frame_lock = threading.Lock()
 
@@ -230,6 +232,8 @@ class BridgeNode(Node):
     # -- topics -------------------------------------------------------------------------------
 
     def _publish_pose(self):
+        if self.stopping.is_set():
+            return      # the context is going away with Ctrl-C: publishing would fail
         try:
             self._pose_pub.publish(pose_msg(self._backend.pose()))
         except BackendError as error:
@@ -292,6 +296,12 @@ class BridgeNode(Node):
     def _execute_motion(self, goal_handle):
         try:
             return self._run_motion(goal_handle)
+        except RuntimeError:        # rclpy InvalidHandle, RCLError once the context is gone
+            if not self.stopping.is_set():
+                raise
+            # Ctrl-C during a motion: the goal's handles go with the context; nothing to report.
+            return ExecuteMotion.Result(error_code=ExecuteMotion.Result.ERROR_CANCELED,
+                                        error_msg='bridge shutting down')
         finally:
             self._release()
             self._publish_pose()
@@ -308,7 +318,7 @@ class BridgeNode(Node):
         outcome = motion.execute_motion(
             self._backend, goal.command.rotation_deg, goal.command.distance_mm,
             goal.return_to_centre, bounds=self._bounds, feedback=feedback,
-            cancelled=lambda: goal_handle.is_cancel_requested,
+            cancelled=lambda: goal_handle.is_cancel_requested or self.stopping.is_set(),
             time_allowance_s=self._allowance(goal.time_allowance), schedule=self._schedule)
         result = ExecuteMotion.Result(
             error_code=outcome.error_code, error_msg=outcome.error_msg,
@@ -316,8 +326,11 @@ class BridgeNode(Node):
             executed=MotorCommand(rotation_deg=float(outcome.rotated_deg),
                                   distance_mm=float(outcome.driven_mm)),
             total_elapsed_time=_duration(outcome.elapsed_s))
-        if outcome.capture is not None:
+        if outcome.capture is not None and not self.stopping.is_set():
             result.frame = self._publish_frame(outcome.capture)
+        if self.stopping.is_set():
+            goal_handle.abort()
+            return result
         if outcome.recentred:
             self.get_logger().info('recentred (every '
                                    f'{self._schedule.every_n_turns} turns)')
@@ -404,8 +417,11 @@ def main(args=None):
         print(f'bridge: {error}', file=sys.stderr)
         return 2
     finally:
+        if node is not None:
+            node.stopping.set()
         if executor is not None:
-            executor.shutdown(timeout_sec=1.0)
+            # Lets a running goal callback see `stopping` and return before the node goes.
+            executor.shutdown(timeout_sec=5.0)
         if node is not None:
             node.destroy_node()
             # After Ctrl-C the context is gone: log through the plain logger, not rosout.

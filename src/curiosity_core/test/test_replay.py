@@ -1,0 +1,77 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+
+import copy
+
+from curiosity_core.agent import CuriosityAgent
+from curiosity_core.presets import preset_config
+from curiosity_core.replay import ReplayChecker
+import numpy as np
+
+
+def _recording(turns=120, fail_every=9):
+    config = preset_config('experiment2')
+    agent = CuriosityAgent(config, 5)
+    rng = np.random.default_rng(0)
+    prototype = rng.normal(size=8)
+    messages = [('tree', 0, agent.regions())]
+    for t in range(turns):
+        proposal = agent.propose()
+        if t % fail_every == fail_every - 1:
+            messages.append(('turn', t, False, proposal.goal, [], [], 0.0))
+        else:
+            seen = abs(proposal.goal[0] - 55) < 40
+            observed = (prototype + rng.normal(0, .1, 8) if seen else -np.ones(8))
+            observed = observed.astype(np.float32)
+            outcome = agent.observe(proposal, observed)
+            messages.append(('turn', t, True, proposal.goal, outcome.prediction, observed,
+                             outcome.competence))
+        messages.append(('tree', t, agent.regions()))
+    return config, messages
+
+
+def _play(config, messages):
+    checker = ReplayChecker(config)
+    for message in messages:
+        if message[0] == 'turn':
+            checker.on_turn(*message[1:])
+        else:
+            checker.on_snapshot(*message[1:])
+    return checker
+
+
+def test_replay_rebuilds_the_recorded_regions():
+    config, messages = _recording()
+    checker = _play(config, messages)
+    assert len(checker.checks) == 121 and all(check.matches for check in checker.checks)
+    assert checker.pending == [] and checker.competence_mismatches == 0
+
+
+def test_replay_copes_with_snapshots_that_arrive_before_their_turn():
+    config, messages = _recording(turns=60)
+    swapped = list(messages)
+    for i in range(1, len(swapped) - 1, 2):
+        swapped[i], swapped[i + 1] = swapped[i + 1], swapped[i]     # tree before its turn
+    checker = _play(config, swapped)
+    assert len(checker.checks) == 61 and all(check.matches for check in checker.checks)
+
+
+def test_replay_reports_a_region_that_differs():
+    config, messages = _recording(turns=60)
+    tampered = copy.deepcopy(messages)
+    last = tampered[-1][2]
+    last[-1]['learning_progress'] += 0.5
+    checker = _play(config, tampered)
+    assert not checker.checks[-1].matches
+    assert 'learning_progress' in checker.checks[-1].problems[0]
+    assert all(check.matches for check in checker.checks[:-1])
+
+
+def test_replay_refuses_a_malformed_recorded_turn():
+    config, messages = _recording(turns=20)
+    bad = list(messages)
+    kind, index, ok, goal, prediction, observed, competence = bad[3]
+    observed = observed.copy()
+    observed[2] = np.nan
+    bad[3] = (kind, index, ok, goal, prediction, observed, competence)
+    checker = _play(config, bad)
+    assert checker.refused and 'observed_vector: [2] is nan' in checker.refused[0][1]

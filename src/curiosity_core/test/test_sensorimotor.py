@@ -1,0 +1,102 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+
+import math
+
+from curiosity_core import neighbours
+from curiosity_core.neighbours import IncrementalNeighbours
+from curiosity_core.sensorimotor import LWLRModel
+from hypothesis import given, settings, strategies as st
+import numpy as np
+import pytest
+
+
+def test_weights_hand_case():
+    # d = 0 and d = sigma: exp(0) and exp(-1/2), normalised
+    w = LWLRModel.weights(np.array([0.0, 2.0]), sigma=2.0, motor_dims=2)
+    e = math.exp(-0.5)
+    assert w.tolist() == pytest.approx([1 / (1 + e), e / (1 + e)])
+    # All underflow: uniform (Explauto's fallback)
+    assert LWLRModel.weights(np.array([1e3, 2e3]), 0.1, 2).tolist() == [0.5, 0.5]
+    # A weight below 1e-10 of the total / dims is dropped
+    assert LWLRModel.weights(np.array([0.0, 1.0]), 0.1, 2)[1] == 0.0
+
+
+def test_lwlr_reproduces_an_affine_map_exactly():
+    rng = np.random.default_rng(0)
+    a = rng.normal(size=(2, 5))
+    b = rng.normal(size=5)
+    model = LWLRModel(2, k=10, sigma=30.0, sensory_dim=5)
+    for m in rng.uniform([-180, -80], [180, 80], size=(50, 2)):
+        model.update(m, m @ a + b)
+    query = np.array([12.5, -33.0])
+    assert model.predict(query, rng) == pytest.approx(query @ a + b, rel=1e-4, abs=1e-3)
+
+
+def test_lwlr_hand_case_against_the_weighted_normal_equations():
+    # Explauto's formulation: beta = pinv(X' W² X) X' W² Y; ours solves lstsq(WX, WY).
+    rng = np.random.default_rng(5)
+    model = LWLRModel(2, k=4, sigma=5.0, sensory_dim=3)
+    ms = rng.uniform(-10, 10, size=(12, 2))
+    ys = rng.normal(size=(12, 3))
+    for m, y in zip(ms, ys):
+        model.update(m, y)
+    query = np.array([0.5, -1.0])
+    d = np.linalg.norm(ms - query, axis=1)
+    near = np.argsort(d)[:4]
+    w = np.exp(-d[near] ** 2 / 50.0)
+    w /= w.sum()
+    x = np.hstack([np.ones((4, 1)), ms[near]])
+    wx = np.diag(w) @ x
+    beta = np.linalg.pinv(wx.T @ wx) @ wx.T @ np.diag(w) @ ys[near].astype(np.float32)
+    expected = np.concatenate(([1.0], query)) @ beta
+    assert model.predict(query, rng) == pytest.approx(expected, rel=1e-4, abs=1e-5)
+
+
+def test_bootstrap_is_uniform_in_the_sensory_bounds_until_k_points():
+    model = LWLRModel(2, k=3, sensory_bounds=(-2.0, 4.0), sensory_dim=4)
+    rng, twin = np.random.default_rng(9), np.random.default_rng(9)
+    for i in range(3):
+        assert model.bootstrapping
+        p = model.predict((0, 0), rng)
+        assert p.dtype == np.float32
+        assert p.tolist() == pytest.approx((-2 + 6 * twin.random(4)).tolist())
+        model.update((i, i), np.full(4, float(i)))
+    assert not model.bootstrapping
+    assert model.predict((1, 1), rng) == pytest.approx(np.ones(4), abs=1e-4)
+
+
+def test_model_refuses_a_second_sensory_dimension():
+    model = LWLRModel(2, sensory_dim=3)
+    with pytest.raises(ValueError, match='sensory dimension is 3, not 4'):
+        model.update((0, 0), np.zeros(4))
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(1, 2500), st.integers(1, 12), st.integers(0, 2**32 - 1))
+def test_incremental_neighbours_equal_brute_force(n, k, seed):
+    rng = np.random.default_rng(seed)
+    points = rng.uniform(-100, 100, size=(n, 2))
+    index = IncrementalNeighbours(2)
+    for p in points:
+        index.add(p)
+    for query in rng.uniform(-120, 120, size=(5, 2)):
+        d, i = index.query(query, k)
+        brute = np.linalg.norm(points - query, axis=1)
+        expected = np.lexsort((np.arange(n), brute))[:min(k, n)]
+        assert i.tolist() == expected.tolist()
+        assert d == pytest.approx(brute[expected])
+
+
+def test_index_is_rebuilt_on_a_doubling_schedule_not_every_turn():
+    index = IncrementalNeighbours(2)
+    rng = np.random.default_rng(0)
+    n = 6000
+    for p in rng.random((n, 2)):
+        index.add(p)
+        assert len(index.points) - index._indexed < index.buffer_limit()
+    # No tree up to BRUTE_FORCE_MAX points, then a rebuild every BUFFER_PER_ROOT * sqrt(N)
+    # points: about (sqrt(6000) - sqrt(1024)) / (BUFFER_PER_ROOT / 2) = 45 rebuilds, not N.
+    expected = (math.sqrt(n) - math.sqrt(neighbours.BRUTE_FORCE_MAX)) \
+        / (neighbours.BUFFER_PER_ROOT / 2)
+    assert index.rebuilds <= 2 + 1.2 * expected
+    assert index.buffer_limit() <= neighbours.BUFFER_PER_ROOT * math.sqrt(n)
