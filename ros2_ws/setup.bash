@@ -49,5 +49,7 @@ if [ "${CURIOSITY_KEEP_DISCOVERY:-0}" != 1 ]; then
   export ROS_STATIC_PEERS=127.0.0.1
 fi
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-0}"
+# Faster discovery announcements (see the file); a user's own profile wins.
+export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$_cc_ws/fastdds_profile.xml}"
 
 unset _cc_ws _cc_root

@@ -32,7 +32,8 @@ def _executable(path):
 
 
 def find_real_ros2(environ=None):
-    """Path of a real `ros2` to run instead of this one, or None.
+    """
+    Return the path of a real `ros2` to run instead of this one, or None.
 
     CURIOSITY_REAL_ROS2 names one explicitly; otherwise the first `ros2` on PATH outside
     this venv that is not this shim. CURIOSITY_ROS2_NO_DEFER=1 turns deference off.

@@ -19,7 +19,8 @@ from rclpy.signals import SignalHandlerOptions
 from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
 NODE_NAME_PREFIX = '_ros2cli'
-DEFAULT_SPIN_TIME = 2.0
+DEFAULT_SPIN_TIME = 3.0
+UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'
 
 
 def add_spin_time_argument(parser):
@@ -60,11 +61,28 @@ def graph_snapshot(node):
             sorted(node.get_node_names_and_namespaces()))
 
 
+def endpoints_named(node, topic):
+    """Tell whether the node of every endpoint of a topic is known yet."""
+    known = set(node.get_node_names_and_namespaces())
+    for info in (node.get_publishers_info_by_topic(topic) +
+                 node.get_subscriptions_info_by_topic(topic)):
+        if info.node_name == UNKNOWN_NODE or (info.node_name, info.node_namespace) not in known:
+            return False
+    return True
+
+
+def graph_consistent(node):
+    """Tell whether every endpoint's node is known (node names arrive after the endpoints)."""
+    return all(endpoints_named(node, topic) for topic, _ in node.get_topic_names_and_types())
+
+
 def wait_for_graph(node, timeout=DEFAULT_SPIN_TIME, ready=None, snapshot=None,
                    min_wait=0.5, settle=0.3):
-    """Poll discovery until `ready()` and the graph has not changed for `settle` seconds.
+    """
+    Poll discovery until `ready()` and the graph has not changed for `settle` seconds.
 
-    Without `ready` the wait lasts at least `min_wait`; never longer than `timeout`.
+    Without `ready` the wait lasts at least `min_wait` and until every endpoint's node is
+    known; never longer than `timeout`.
     Returns whether `ready()` held in the end (True when no `ready` was given).
     """
     snapshot = snapshot or (lambda: graph_snapshot(node))
@@ -75,7 +93,10 @@ def wait_for_graph(node, timeout=DEFAULT_SPIN_TIME, ready=None, snapshot=None,
         snap = snapshot()
         if snap != last:
             last, last_change = snap, now
-        is_ready = ready() if ready else now - start >= min_wait
+        if ready:
+            is_ready = ready()
+        else:
+            is_ready = now - start >= min_wait and graph_consistent(node)
         if is_ready and now - last_change >= settle:
             return True
         if now - start >= timeout:
@@ -92,7 +113,7 @@ def topic_types(node, topic):
 
 
 def visible_topics(node, include_hidden=False):
-    """The graph's (topic, types) pairs, hidden topics dropped unless asked for, sorted."""
+    """Return the graph's (topic, types) pairs, sorted, hidden ones only if asked for."""
     return sorted((n, list(t)) for n, t in node.get_topic_names_and_types()
                   if include_hidden or not topic_or_service_is_hidden(n))
 
@@ -117,7 +138,7 @@ def add_qos_arguments(parser, entity, default_profile):
 
 
 def profile_from_args(args):
-    """The QoS profile the --qos-* options ask for."""
+    """Return the QoS profile the --qos-* options ask for."""
     base = QoSPresetProfiles.get_from_short_key(args.qos_profile)
     profile = QoSProfile(history=base.history, depth=base.depth, reliability=base.reliability,
                          durability=base.durability, lifespan=base.lifespan,
@@ -164,7 +185,7 @@ def adapt_to_publishers(profile, infos, reliability=True, durability=True):
 
 
 def choose_qos(node, topic, args):
-    """QoS for a subscription: the options given, the rest matched to the publishers."""
+    """Choose a subscription's QoS: the options given, the rest matched to the publishers."""
     profile = profile_from_args(args)
     return adapt_to_publishers(profile, node.get_publishers_info_by_topic(topic),
                                reliability=not args.qos_reliability,

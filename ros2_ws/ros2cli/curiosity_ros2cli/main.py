@@ -31,7 +31,7 @@ class Parser(argparse.ArgumentParser):
 
 
 def build_parser():
-    """The argparse parser of `ros2` with every command and verb."""
+    """Build the argparse parser of `ros2` with every command and verb."""
     parser = Parser(
         prog='ros2', description=DESCRIPTION, allow_abbrev=False,
         formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -75,7 +75,11 @@ def main(argv=None):
     if func is None:
         parser.print_help()
         return 0
-    signal.signal(signal.SIGTERM, _interrupt)
+    if args._command != 'run':
+        # Like rclpy's own handlers: Ctrl-C / SIGTERM end a command even where a shell had
+        # SIGINT ignored (background jobs of a script). `ros2 run` execs with them untouched.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.signal(signal.SIGTERM, _interrupt)
     try:
         rc = func(args)
     except KeyboardInterrupt:

@@ -124,7 +124,8 @@ def _now_stamp(stamp):
 
 
 def set_message_fields(msg, values, expand_now=True):
-    """Fill a message from a dict (parsed YAML); 'now' and header 'auto' set the wall time.
+    """
+    Fill a message from a dict (parsed YAML); 'now' and header 'auto' set the wall time.
 
     Raises TypeError or ValueError when the values do not fit the message.
     """

@@ -9,7 +9,7 @@ from ament_index_python.packages import PackageNotFoundError
 
 
 def package_prefix(name):
-    """Install prefix of a package, or None when the ament index does not know it."""
+    """Return the install prefix of a package, or None when the ament index lacks it."""
     try:
         return get_package_prefix(name)
     except (PackageNotFoundError, ValueError):
@@ -17,7 +17,7 @@ def package_prefix(name):
 
 
 def executable_paths(package_name):
-    """Executables under <prefix>/lib/<pkg>, sorted; None when the package is unknown."""
+    """List the executables under <prefix>/lib/<pkg>, sorted; None for an unknown package."""
     prefix = package_prefix(package_name)
     if prefix is None:
         return None
