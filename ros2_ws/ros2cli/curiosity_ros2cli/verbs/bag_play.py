@@ -1,26 +1,53 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""`ros2 bag play PATH`: publish a bag's raw CDR messages, timed by their recorded stamps."""
+"""
+`ros2 bag play PATH`: publish a bag's raw CDR messages, timed by their recorded stamps.
 
+Differences from rosbag2 (Jazzy): the control services use std_srvs/srv/Trigger, since
+rosbag2_interfaces is not installed in the pip environment; `--as-fast-as-possible` has no
+rosbag2 counterpart; types not installed here are published from the definitions the bag stores.
+"""
+
+import os
+import select
 import sys
 import time
 
 import rclpy
 from rclpy.qos import QoSDurabilityPolicy
+from rclpy.qos import QoSHistoryPolicy
 from rclpy.qos import QoSProfile
 from rclpy.qos import QoSReliabilityPolicy
 
+from curiosity_ros2cli import bagtypes
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
+from curiosity_ros2cli.playclock import PlayClock
+
+DEFAULT_CLOCK_HZ = 40.0
+# Debugging aid: publish every topic from the bag's stored definitions, installed or not.
+FROM_SCHEMA_ENV = 'CURIOSITY_ROS2_BAG_PLAY_FROM_SCHEMA'
+SERVICES = ('pause', 'resume', 'toggle_paused', 'is_paused', 'play_next')
 
 
 def add_verb(verbs):
     """Add `ros2 bag play`."""
-    parser = verbs.add_parser('play', help='Play back ROS data from a bag')
+    parser = verbs.add_parser(
+        'play', help='Play back ROS data from a bag',
+        description='Play back ROS data from a bag. The player node /rosbag2_player offers '
+                    'the services ' + ', '.join(f'/rosbag2_player/{s}' for s in SERVICES) +
+                    ' as std_srvs/srv/Trigger (rosbag2 uses rosbag2_interfaces types, not '
+                    'installed here). On a terminal, space toggles pause and the right arrow '
+                    'plays the next message while paused.')
     parser.add_argument('bag_path', help='Bag to open')
     parser.add_argument('-s', '--storage', default='', help='Storage implementation of bag '
                         '(accepted for compatibility; it is detected)')
     parser.add_argument('-r', '--rate', type=float, default=1.0,
                         help='rate at which to play back messages. Valid range > 0.0.')
+    parser.add_argument('--as-fast-as-possible', action='store_true',
+                        help='Publish without waiting between messages (not in rosbag2; '
+                             'reliable topics are published with history KEEP_ALL, so the '
+                             'player never overwrites unacknowledged messages). --rate is then '
+                             'ignored.')
     parser.add_argument('--topics', nargs='+', default=[], help='topics to replay, separated '
                         'by space. If none specified, all topics will be replayed.')
     parser.add_argument('-l', '--loop', action='store_true',
@@ -30,6 +57,16 @@ def add_verb(verbs):
                         help='Sleep duration before play (each loop), in seconds.')
     parser.add_argument('--start-offset', type=float, default=0.0,
                         help='Start the playback player this many seconds into the bag file.')
+    parser.add_argument('-p', '--start-paused', action='store_true',
+                        help='Start the playback player in a paused state '
+                             '(resume with /rosbag2_player/resume or the space key).')
+    parser.add_argument('--clock', type=float, nargs='?', const=DEFAULT_CLOCK_HZ, default=0.0,
+                        metavar='HZ',
+                        help='Publish to /clock at a specific frequency in Hz, to act as a ROS '
+                             f'Time Source. Value must be positive. Defaults to not publishing; '
+                             f'without a value {DEFAULT_CLOCK_HZ:g} Hz.')
+    parser.add_argument('--disable-keyboard-controls', action='store_true',
+                        help='disables keyboard controls for playback')
     parser.add_argument('--wait-for-subscribers', type=float, default=1.5, metavar='SEC',
                         help='Wait up to SEC seconds for the subscriptions already in the graph '
                              'to match before the first message (default: 1.5)')
@@ -38,34 +75,80 @@ def add_verb(verbs):
 
 def log(level, text):
     """Print a log line like rosbag2's, on stderr."""
-    print(f'[{level}] [{time.time():.9f}] [rosbag2_player]: {text}', file=sys.stderr)
+    print(f'[{level}] [{time.time():.9f}] [rosbag2_player]: {text}', file=sys.stderr,
+          flush=True)
 
 
-def publisher_qos(offered):
-    """Pick a QoS matching the recorded publishers: reliable / transient local if all were."""
+def publisher_qos(offered, fast=False):
+    """
+    Pick a QoS matching the recorded publishers: reliable / transient local if all were.
+
+    As fast as possible, a reliable publisher keeps all samples until acknowledged (publish
+    then blocks when its resource limit is reached) instead of overwriting unacknowledged ones.
+    """
     profile = QoSProfile(depth=max([10] + [q.depth for q in offered]))
     if offered and not all(q.reliability.name == 'RELIABLE' for q in offered):
         profile.reliability = QoSReliabilityPolicy.BEST_EFFORT
+    elif fast:
+        profile.history = QoSHistoryPolicy.KEEP_ALL
     if offered and all(q.durability.name == 'TRANSIENT_LOCAL' for q in offered):
         profile.durability = QoSDurabilityPolicy.TRANSIENT_LOCAL
     return profile
 
 
-def _make_publishers(node, reader, wanted):
-    publishers = {}
-    for topic, info in sorted(reader.topics.items()):
-        if wanted and topic not in wanted:
+def _register_bag_schema(store, info):
+    """Add the definitions a bag stores for a topic's type to a rosbags typestore."""
+    from rosbags.typesys import get_types_from_idl
+    from rosbags.typesys import get_types_from_msg
+    for connection in info.connections:
+        msgdef = connection.msgdef
+        if msgdef is None or not msgdef.data.strip():
             continue
+        if msgdef.format.name == 'IDL':
+            types = get_types_from_idl(msgdef.data)
+        else:
+            types = get_types_from_msg(msgdef.data, connection.msgtype)
+        # Types this store already knows keep their definition (a conflict would raise).
+        store.register({k: v for k, v in types.items() if k not in store.fielddefs})
+
+
+def _schema_class(store, info):
+    """Build a raw-publishing class from the bag's (or rosbags') definition of the type."""
+    from curiosity_ros2cli import dyntypes
+    try:
+        _register_bag_schema(store, info)
+    except Exception as exc:  # noqa: B902 (rosbags' parsers raise many kinds)
+        raise dyntypes.UnavailableType(
+            f"its stored definition cannot be parsed: {' '.join(str(exc).split())}") from None
+    if info.msgtype not in store.fielddefs:
         try:
-            msg_class = msgutil.get_interface_class(info.msgtype or '')
+            bagtypes.ensure_type(store, info.msgtype)
+        except LookupError:
+            raise dyntypes.UnavailableType('the bag stores no definition of it') from None
+    return dyntypes.raw_message_class(store, info.msgtype)
+
+
+def _message_class(store, topic, info):
+    """Return the class to publish a topic with, or None after a warning naming why not."""
+    if not os.environ.get(FROM_SCHEMA_ENV):
+        try:
+            return msgutil.get_interface_class(info.msgtype or '')
         except ValueError:
-            log('ERROR', f"Ignoring topic '{topic}': its type '{info.msgtype}' is not "
-                'installed here')
-            continue
-        offered = [q for c in info.connections
-                   for q in getattr(c.ext, 'offered_qos_profiles', [])]
-        publishers[topic] = node.create_publisher(msg_class, topic, publisher_qos(offered))
-    return publishers
+            pass
+    from curiosity_ros2cli import dyntypes
+    try:
+        cls = _schema_class(store, info)
+    except dyntypes.UnavailableType as exc:
+        log('WARN', f"Skipping topic '{topic}' of type '{info.msgtype}': the type is not "
+            f'installed here and cannot be built from the bag ({exc})')
+        return None
+    except (OSError, AttributeError, ValueError) as exc:  # a library of rmw not found
+        log('WARN', f"Skipping topic '{topic}' of type '{info.msgtype}': the type is not "
+            f'installed here and no typesupport could be made for it ({exc})')
+        return None
+    log('INFO', f"Topic '{topic}': type '{info.msgtype}' is not installed here; publishing "
+        'it from the definition stored in the bag')
+    return cls
 
 
 def _wait_for_matches(node, publishers, timeout):
@@ -86,41 +169,198 @@ def _wait_for_matches(node, publishers, timeout):
             for t, p in publishers.items()])
 
 
-def _play_once(node, reader, publishers, args):
-    connections = [c for c in reader.connections if c.topic in publishers]
-    start = reader.start_time + int(args.start_offset * 1e9)
-    wall_start = None
-    for connection, stamp, data in reader.messages(connections=connections, start=start):
-        if wall_start is None:
-            wall_start, bag_start = time.monotonic(), stamp
-        delay = wall_start + (stamp - bag_start) / 1e9 / args.rate - time.monotonic()
-        if delay > 0:
-            graph.spin_for(node, delay)
-        if not rclpy.ok():
-            return
-        publishers[connection.topic].publish(bytes(data))
+class _Keyboard:
+    """Space toggles pause, right arrow plays the next message; only on a terminal."""
+
+    def __init__(self, enabled):
+        self.fd = None
+        if enabled and sys.stdin.isatty():
+            import termios
+            import tty
+            self.fd = sys.stdin.fileno()
+            self.saved = termios.tcgetattr(self.fd)
+            tty.setcbreak(self.fd)
+            log('INFO', 'Press space to pause or resume; the right arrow plays the next '
+                'message while paused')
+
+    def keys(self):
+        """Return the keys pressed since the last call ('space', 'right')."""
+        if self.fd is None or not select.select([self.fd], [], [], 0)[0]:
+            return []
+        text = os.read(self.fd, 64).decode(errors='replace')
+        keys = ['right'] * text.count('\x1b[C')
+        return keys + ['space'] * text.replace('\x1b[C', '').count(' ')
+
+    def close(self):
+        """Give the terminal its settings back."""
+        if self.fd is not None:
+            import termios
+            termios.tcsetattr(self.fd, termios.TCSADRAIN, self.saved)
+
+
+class Player:
+    """Publishes a bag's messages on the recorded schedule, with its control services."""
+
+    def __init__(self, node, reader, publishers, args):
+        """Play `reader`'s messages of `publishers`' topics with `node` as `args` say."""
+        from std_srvs.srv import Trigger
+        self.node, self.reader, self.publishers, self.args = node, reader, publishers, args
+        self.fast = args.as_fast_as_possible
+        self.clock = PlayClock(reader.start_time, args.rate, paused=args.start_paused)
+        self.last_stamp = reader.start_time
+        self.next_requested = False
+        self.count = 0
+        self.keyboard = _Keyboard(not args.disable_keyboard_controls)
+        self.clock_publisher = None
+        self.next_clock = time.monotonic()
+        if args.clock > 0:
+            from rosgraph_msgs.msg import Clock
+            # Like rclcpp's ClockQoS: keep last 1, best effort.
+            self.clock_msg = Clock()
+            self.clock_publisher = node.create_publisher(
+                Clock, '/clock', QoSProfile(depth=1,
+                                            reliability=QoSReliabilityPolicy.BEST_EFFORT))
+        for name in SERVICES:
+            node.create_service(Trigger, f'~/{name}',
+                                lambda req, resp, name=name: self._service(name, resp))
+
+    def _service(self, name, response):
+        if name == 'is_paused':
+            response.success, response.message = self.clock.paused, ''
+        elif name == 'play_next':
+            response.success = self.clock.paused
+            response.message = '' if self.clock.paused else 'play_next only works when paused'
+            self.next_requested = self.clock.paused
+        else:
+            if name == 'pause':
+                changed = self.clock.pause()
+            elif name == 'resume':
+                changed = self.clock.resume()
+            else:
+                self.clock.toggle()
+                changed = True
+            response.success = True
+            response.message = ('' if changed else
+                                'already paused' if name == 'pause' else 'not paused')
+            if changed:
+                self._report()
+        return response
+
+    def _report(self):
+        log('INFO', 'Pausing play.' if self.clock.paused else 'Resuming play.')
+
+    def playback_time(self):
+        """Return the bag time (ns) playback has reached."""
+        return self.last_stamp if self.fast else self.clock.bag_now()
+
+    def _tick(self, now):
+        """Publish /clock when due; return the wall seconds until the next tick."""
+        if self.clock_publisher is None:
+            return 0.1
+        if now >= self.next_clock:
+            ns = self.playback_time()
+            self.clock_msg.clock.sec, self.clock_msg.clock.nanosec = divmod(ns, 10**9)
+            self.clock_publisher.publish(self.clock_msg)
+            self.next_clock = max(self.next_clock + 1.0 / self.args.clock, now)
+        return self.next_clock - now
+
+    def _handle_keys(self):
+        for key in self.keyboard.keys():
+            if key == 'space':
+                self.clock.toggle()
+                self._report()
+            elif key == 'right' and self.clock.paused:
+                self.next_requested = True
+
+    def wait_until(self, stamp):
+        """Spin until bag time reaches `stamp` (or a play_next); False once shut down."""
+        while rclpy.ok():
+            self._handle_keys()
+            if self.next_requested:
+                self.next_requested = False
+                self.clock.jump(stamp)
+                return True
+            if self.fast and not self.clock.paused:
+                self.count += 1
+                if self.count % 50 == 0:  # the services still get their turn
+                    rclpy.spin_once(self.node, timeout_sec=0)
+                return True
+            left = self.clock.wall_until(stamp)
+            if left == 0.0:
+                return True
+            step = min(0.1 if left is None else left, self._tick(time.monotonic()), 0.1)
+            rclpy.spin_once(self.node, timeout_sec=max(step, 0.0))
+        return False
+
+    def publish(self, topic, data):
+        """Publish one message."""
+        self.publishers[topic].publish(bytes(data))
+
+    def play_once(self):
+        """Play the bag (from --start-offset) once; False when interrupted."""
+        connections = [c for c in self.reader.connections if c.topic in self.publishers]
+        start = self.reader.start_time + int(self.args.start_offset * 1e9)
+        first = True
+        for connection, stamp, data in self.reader.messages(connections=connections,
+                                                            start=start):
+            if first:
+                # Each loop starts from its first message, paused or not.
+                self.clock.jump(stamp)
+                first = False
+            if not self.wait_until(stamp):
+                return False
+            self.last_stamp = stamp
+            self.publish(connection.topic, data)
+            self._tick(time.monotonic())
+        return True
+
+    def close(self):
+        """Restore the terminal."""
+        self.keyboard.close()
+
+
+def _make_publishers(node, reader, wanted, fast):
+    publishers = {}
+    store = bagtypes.new_typestore()
+    for topic, info in sorted(reader.topics.items()):
+        if wanted and topic not in wanted:
+            continue
+        msg_class = _message_class(store, topic, info)
+        if msg_class is None:
+            continue
+        offered = [q for c in info.connections
+                   for q in getattr(c.ext, 'offered_qos_profiles', [])]
+        publishers[topic] = node.create_publisher(msg_class, topic, publisher_qos(offered, fast))
+    return publishers
 
 
 def _play(args):
     from curiosity_ros2cli.verbs.bag import open_bag
     if args.rate <= 0:
-        return 'rate must be greater than zero'
+        return ('rate must be greater than zero (use --as-fast-as-possible to publish without '
+                'waiting)')
+    if args.clock < 0:
+        return 'Invalid clock frequency: must be positive'
     reader = open_bag(args.bag_path)
     if isinstance(reader, str):
         return reader
+    player = None
     try:
         with graph.cli_node('rosbag2_player') as node:
             wanted = {graph.expand(node, t) for t in args.topics}
-            publishers = _make_publishers(node, reader, wanted)
+            publishers = _make_publishers(node, reader, wanted, args.as_fast_as_possible)
             if not publishers:
                 return 'ros2 bag play: no topic of the bag to play'
+            player = Player(node, reader, publishers, args)
             _wait_for_matches(node, publishers, args.wait_for_subscribers)
+            if args.start_paused:
+                log('INFO', 'Playback paused: call /rosbag2_player/resume (std_srvs/srv/'
+                    'Trigger) or press space to start')
             try:
                 while True:
                     if args.delay > 0:
                         graph.spin_for(node, args.delay)
-                    _play_once(node, reader, publishers, args)
-                    if not args.loop:
+                    if not player.play_once() or not args.loop:
                         break
                 # Reliable delivery of the last messages needs the publishers a moment longer.
                 graph.spin_for(node, 0.2)
@@ -129,5 +369,7 @@ def _play(args):
     except Exception as exc:  # noqa: B902 (a bag corrupt past its index)
         return f"ros2 bag play: error reading '{args.bag_path}': {' '.join(str(exc).split())}"
     finally:
+        if player is not None:
+            player.close()
         reader.close()
     return 0

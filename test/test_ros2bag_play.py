@@ -1,0 +1,226 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+`ros2 bag info` and the options of `ros2 bag play`, across processes.
+
+Bags are written here with rosbags; a listener process (ros2cli_fixtures/listener.py) prints what
+the player publishes, a trigger process calls the player's services.
+"""
+
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from rosbags.rosbag2 import StoragePlugin
+from rosbags.rosbag2 import Writer
+from rosbags.typesys import get_types_from_msg
+from test_ros2cli import child_env
+from test_ros2cli import ros2
+from test_ros2cli import ros2_command
+from test_ros2cli import stop
+
+from curiosity_ros2cli.playclock import PlayClock
+
+FIXTURES = pathlib.Path(__file__).resolve().parent / 'ros2cli_fixtures'
+T0 = 1_700_000_000 * 10**9
+CHAT = '/play/chat'
+SLOW = '/play/slow'
+BLOB = '/play/blob'
+BROKEN = '/play/broken'
+BLOB_TYPE = 'ros2cli_test_msgs/msg/Blob'
+BROKEN_TYPE = 'ros2cli_test_msgs/msg/Broken'
+N_CHAT = 300
+
+
+def _write_bag(path, unknown_types=False):
+    from curiosity_ros2cli import bagtypes
+    store = bagtypes.new_typestore()
+    string = store.types['std_msgs/msg/String']
+    with Writer(path, version=8, storage_plugin=StoragePlugin.MCAP) as writer:
+        chat = writer.add_connection(CHAT, 'std_msgs/msg/String', typestore=store)
+        slow = writer.add_connection(SLOW, 'std_msgs/msg/String', typestore=store)
+        rows = [(T0 + i * 20_000_000, chat, f'chat {i}') for i in range(N_CHAT)]
+        rows += [(T0 + i * 250_000_000, slow, f'slow {i}') for i in range(4)]
+        if unknown_types:
+            store.register(get_types_from_msg(
+                'geometry_msgs/Point where\nstring label\nuint8[] blob\nint32[3] fixed',
+                BLOB_TYPE))
+            blob = writer.add_connection(BLOB, BLOB_TYPE, typestore=store)
+            point = store.types['geometry_msgs/msg/Point']
+            for i in range(5):
+                msg = store.types[BLOB_TYPE](
+                    where=point(1.0, 2.0, float(i)), label=f'blob {i}',
+                    blob=np.arange(i, dtype=np.uint8), fixed=np.array([1, 2, 3], np.int32))
+                rows.append((T0 + i * 20_000_000, blob, store.serialize_cdr(msg, BLOB_TYPE)))
+            # A definition that names a type the bag does not hold.
+            broken = writer.add_connection(BROKEN, BROKEN_TYPE, msgdef='ros2cli_test_msgs/Gone x',
+                                           rihs01='RIHS01_' + '0' * 64)
+            rows.append((T0, broken, b'\0\1\0\0'))
+        for stamp, connection, value in sorted(rows, key=lambda r: r[0]):
+            data = value if not isinstance(value, str) else store.serialize_cdr(
+                string(data=value), 'std_msgs/msg/String')
+            writer.write(connection, stamp, data)
+    return path
+
+
+@pytest.fixture(scope='module')
+def bag(tmp_path_factory):
+    """Write a bag of two String topics: 300 messages 20 ms apart, 4 messages 250 ms apart."""
+    return _write_bag(tmp_path_factory.mktemp('play') / 'bag')
+
+
+class Listener:
+    """The listener child: lines '<monotonic> <topic> <value>' gathered on stop."""
+
+    def __init__(self, *topics, bag=None, env=None):
+        """Start it and wait for its 'ready'."""
+        cmd = [sys.executable, str(FIXTURES / 'listener.py'), *topics]
+        if bag:
+            cmd += ['--bag', str(bag)]
+        self.proc = subprocess.Popen(cmd, env=env or child_env(), text=True,
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        line = self.proc.stdout.readline()
+        if line.strip() != 'ready':
+            out, err = stop(self.proc, signal.SIGTERM)
+            pytest.fail(f'listener did not start: {line}{out}{err}')
+
+    def finish(self):
+        """Stop it; return {topic: [(time, value), ...]} and its stderr."""
+        out, err = stop(self.proc, signal.SIGTERM)
+        got = {}
+        for line in out.splitlines():
+            stamp, topic, value = line.split(' ', 2)
+            got.setdefault(topic, []).append((float(stamp), value))
+        return got, err
+
+
+def _trigger(*services):
+    result = subprocess.run([sys.executable, str(FIXTURES / 'trigger.py'), *services],
+                            env=child_env(), capture_output=True, text=True, timeout=30)
+    assert result.returncode == 0, result.stdout + result.stderr
+    return dict(line.split(' ', 1) for line in result.stdout.splitlines())
+
+
+def _player(*args):
+    return subprocess.Popen(ros2_command() + ['bag', 'play', *[str(a) for a in args]],
+                            env=child_env(), text=True, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+
+
+# --- no graph needed ----------------------------------------------------------------------------
+
+def test_play_clock_rate_pause_and_jump():
+    now = [10.0]
+    clock = PlayClock(5 * 10**9, rate=2.0, now=lambda: now[0])
+    now[0] += 1.0
+    assert clock.bag_now() == 7 * 10**9
+    assert clock.pause() and not clock.pause()
+    now[0] += 3.0
+    assert clock.bag_now() == 7 * 10**9 and clock.wall_until(8 * 10**9) is None
+    assert clock.resume() and not clock.resume()
+    assert clock.wall_until(8 * 10**9) == pytest.approx(0.5)
+    clock.jump(20 * 10**9)
+    assert clock.bag_now() == 20 * 10**9 and clock.wall_until(19 * 10**9) == 0.0
+    assert clock.toggle() is True and clock.toggle() is False
+    with pytest.raises(ValueError):
+        PlayClock(0, rate=0.0)
+
+
+def test_info_shows_duration_times_and_counts(bag):
+    info = ros2('bag', 'info', bag)
+    assert info.returncode == 0, info.stderr
+    out = info.stdout
+    last = T0 + (N_CHAT - 1) * 20_000_000
+    assert 'Duration:          5.980000000s' in out
+    assert f'({T0 // 10**9}.000000000)' in next(x for x in out.splitlines()
+                                                if x.startswith('Start:'))
+    assert f'({last // 10**9}.{last % 10**9:09d})' in next(x for x in out.splitlines()
+                                                           if x.startswith('End:'))
+    assert f'Messages:          {N_CHAT + 4}' in out
+    assert (f'Topic: {CHAT} | Type: std_msgs/msg/String | Count: {N_CHAT} | '
+            'Serialization Format: cdr') in out
+    assert f'Topic: {SLOW} | Type: std_msgs/msg/String | Count: 4 |' in out
+
+
+def test_rate_zero_is_refused_with_the_fast_flag_named(bag):
+    result = ros2('bag', 'play', bag, '--rate', '0')
+    assert result.returncode == 1 and '--as-fast-as-possible' in result.stderr
+    assert 'Traceback' not in result.stderr
+
+
+# --- across processes ---------------------------------------------------------------------------
+
+def test_as_fast_as_possible_keeps_every_message_in_order(bag):
+    listener = Listener(f'{CHAT}=std_msgs/msg/String')
+    played = ros2('bag', 'play', bag, '--topics', CHAT, '--as-fast-as-possible')
+    time.sleep(0.3)
+    got, err = listener.finish()
+    assert played.returncode == 0, played.stderr
+    values = [v for _, v in got.get(CHAT, [])]
+    assert values == [f'chat {i}' for i in range(N_CHAT)], err
+    spread = got[CHAT][-1][0] - got[CHAT][0][0]
+    assert spread < 1.5, f'{N_CHAT} messages (5.98 s of bag) took {spread:.2f} s'
+
+
+def test_start_paused_play_next_and_resume_through_services(bag):
+    listener = Listener(f'{SLOW}=std_msgs/msg/String')
+    player = _player(bag, '--topics', SLOW, '--start-paused')
+    try:
+        assert _trigger('/rosbag2_player/is_paused') == {'/rosbag2_player/is_paused': 'True '}
+        time.sleep(0.5)  # paused: nothing may come, however long we wait
+        replies = _trigger('/rosbag2_player/play_next', '/rosbag2_player/is_paused')
+        assert replies['/rosbag2_player/play_next'].startswith('True')
+        assert replies['/rosbag2_player/is_paused'].startswith('True')
+        time.sleep(0.6)  # still paused after play_next
+        assert _trigger('/rosbag2_player/resume')['/rosbag2_player/resume'].startswith('True')
+        player.wait(timeout=15)
+    finally:
+        out, err = stop(player)
+        got, _ = listener.finish()
+    assert player.returncode == 0, err
+    stamps = [t for t, _ in got[SLOW]]
+    assert [v for _, v in got[SLOW]] == [f'slow {i}' for i in range(4)]
+    # 'slow 0' came by play_next, the rest 250 ms apart after the resume (a process later).
+    assert stamps[1] - stamps[0] > 0.6
+    assert 0.15 < stamps[3] - stamps[2] < 0.5
+    assert 'Resuming play.' in err
+
+
+def test_clock_publishes_the_playback_time(bag):
+    listener = Listener('/clock=rosgraph_msgs/msg/Clock', f'{SLOW}=std_msgs/msg/String')
+    played = ros2('bag', 'play', bag, '--topics', SLOW, '--clock', '20')
+    time.sleep(0.2)
+    got, err = listener.finish()
+    assert played.returncode == 0, played.stderr
+    ticks = got['/clock']
+    values = [int(v) for _, v in ticks]
+    assert values == sorted(values)
+    playing = [(t, v) for t, v in zip([t for t, _ in ticks], values) if T0 < v < T0 + 750e6]
+    # 0.75 s of bag at 20 Hz: about 15 ticks (discovery may cost the first ones).
+    assert 8 <= len(playing) <= 20, values
+    (t_a, v_a), (t_b, v_b) = playing[0], playing[-1]
+    assert abs((v_b - v_a) / 1e9 - (t_b - t_a)) < 0.1  # bag time follows wall time at rate 1
+    first_slow = got[SLOW][0][0]
+    assert all(v >= T0 for t, v in zip([t for t, _ in ticks], values) if t > first_slow)
+
+
+def test_unknown_types_play_from_the_bag_and_undefined_ones_are_skipped(tmp_path):
+    bag = _write_bag(tmp_path / 'unknown', unknown_types=True)
+    listener = Listener(f'{BLOB}={BLOB_TYPE}', f'{SLOW}=std_msgs/msg/String', bag=bag)
+    # Every type from the bag's definitions, so that the generated String typesupport of the
+    # listener shows they interoperate.
+    env = child_env(CURIOSITY_ROS2_BAG_PLAY_FROM_SCHEMA='1')
+    played = ros2('bag', 'play', bag, '--topics', BLOB, SLOW, BROKEN, '--rate', '4', env=env)
+    time.sleep(0.3)
+    got, err = listener.finish()
+    assert played.returncode == 0, played.stderr
+    assert 'Traceback' not in played.stderr
+    assert [v for _, v in got[BLOB]] == [f'blob {i}' for i in range(5)], err
+    assert [v for _, v in got[SLOW]] == [f'slow {i}' for i in range(4)]
+    warnings = [x for x in played.stderr.splitlines() if '[WARN]' in x]
+    assert len(warnings) == 1, played.stderr
+    assert f"Skipping topic '{BROKEN}' of type '{BROKEN_TYPE}'" in warnings[0]
+    assert 'ros2cli_test_msgs/msg/Gone' in warnings[0]
