@@ -136,6 +136,7 @@ def test_goal_feedback_and_result_with_the_frame(bridge):
     assert 'toy_cat' in truth.object_names
     assert truth.visible_fractions[truth.object_names.index('toy_cat')] == 1.0
     assert abs(truth.pose.heading_deg - result.capture_pose.heading_deg) < 1e-9
+    assert truth.frame_index == result.frame_index     # how a turn finds its ground truth
 
 
 def test_cancel_stops_the_turn_and_returns(bridge):

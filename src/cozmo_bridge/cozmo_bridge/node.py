@@ -240,7 +240,7 @@ class BridgeNode(Node):
             self.get_logger().warning(f'pose unavailable: {error}', throttle_duration_sec=5.0)
 
     def _publish_frame(self, capture):
-        """Publish a capture on the camera topic (and its ground truth); return the Image."""
+        """Publish a capture on the camera topic (and its ground truth); return (Image, index)."""
         with self._frame_lock:
             index = self._frame_index
             self._frame_index += 1
@@ -248,7 +248,7 @@ class BridgeNode(Node):
         self._image_pub.publish(image)
         if self._truth_pub is not None and capture.in_view is not None:
             self._truth_pub.publish(ground_truth_msg(capture, image.header, index))
-        return image
+        return image, index
 
     def _stream(self):
         if self._busy:
@@ -327,7 +327,8 @@ class BridgeNode(Node):
                                   distance_mm=float(outcome.driven_mm)),
             total_elapsed_time=_duration(outcome.elapsed_s))
         if outcome.capture is not None and not self.stopping.is_set():
-            result.frame = self._publish_frame(outcome.capture)
+            # The index pairs the frame (and the turn made of it) with its GroundTruth.
+            result.frame, result.frame_index = self._publish_frame(outcome.capture)
         if self.stopping.is_set():
             goal_handle.abort()
             return result
