@@ -1,42 +1,250 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The `wac` node (minimal): follows the interest tree to know the current categories.
+The `wac` node: Words-as-Classifiers over the categories the curiosity loop discovers.
 
-The Words-as-Classifiers library, the label / classify services and the evaluation come with
-the grounding issue; until then the node reports the categories it would train classifiers for.
+Follows /curiosity/turn (each turn's observed vector is an exemplar), /curiosity/interest_tree
+(which turns each category, a leaf, holds now) and /cozmo/ground_truth (what each frame shows,
+for the evaluation only). The classifiers retrain lazily, on the next request after the data
+changed. Serves /grounding/classify (curiosity_msgs/srv/Classify), /grounding/label_category
+(curiosity_msgs/srv/LabelCategory) and /grounding/evaluate (std_srvs/srv/Trigger: the Markdown
+report in its message, the JSON on /grounding/evaluation). The words are published, latched, as
+JSON on /grounding/lexicon (so a recorded run keeps them) and kept in `lexicon_file` if given.
+
+The algorithms live in grounding.grounder / wac / evaluation / lexicon; this file only adapts
+them to ROS. Bad input gets success false and a message naming the fault; nothing changes.
 """
 
+import json
+import pathlib
 import sys
 
-from curiosity_msgs.msg import InterestTree
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from curiosity_msgs.msg import GroundTruth, InterestTree, Turn
+from curiosity_msgs.srv import Classify, LabelCategory
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
 import rclpy
+from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
 
-# Same profile as the curiosity node's publisher (grounding does not import curiosity_core:
-# the packages talk through curiosity_msgs over DDS only).
-TREE_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
+from .category_tree import CategoryTreeError
+from .grounder import Grounder, GroundingParameters
+from .lexicon import Lexicon, LexiconError
+from .report import render_markdown
+from .wac import NotTrainedError
+
+# The curiosity node's profiles (grounding does not import curiosity_core: the packages talk
+# through curiosity_msgs over DDS only). Turns: reliable and deep, so none is lost.
+TURN_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                      history=HistoryPolicy.KEEP_LAST)
+# The latest snapshot is kept for late joiners; also for the lexicon and the evaluation.
+LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                         history=HistoryPolicy.KEEP_LAST)
+# The bridge publishes ground truth per frame, reliable.
+GROUND_TRUTH_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                              history=HistoryPolicy.KEEP_LAST)
+
+TUNABLE = ('negative_ratio', 'min_exemplars', 'test_fraction', 'seed', 'C')
+
+
+def _float_range(low, high):
+    return [FloatingPointRange(from_value=float(low), to_value=float(high))]
+
+
+def _int_range(low, high):
+    return [IntegerRange(from_value=int(low), to_value=int(high), step=1)]
 
 
 class WacNode(Node):
-    """Subscribes /curiosity/interest_tree and logs the categories (its leaves)."""
+    """Keeps exemplars per category, trains WAC, serves classify / label / evaluate."""
 
     def __init__(self):
         super().__init__('wac')
-        self.declare_parameter('negative_ratio', 1.0, ParameterDescriptor(
-            description='negatives sampled per positive exemplar when training a classifier',
-            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=20.0)]))
-        self.categories = []
+        self._declare_parameters()
+        lexicon = self._load_lexicon()
+        self.grounder = Grounder(self._grounding_parameters(), lexicon)
+        self.turns_ignored = 0
+        self.turns_rejected = 0
+        self._last_retrain = 0
+        self.add_on_set_parameters_callback(self._on_parameters_set)
+
+        self._lexicon_pub = self.create_publisher(String, '/grounding/lexicon', LATCHED_QOS)
+        self._evaluation_pub = self.create_publisher(String, '/grounding/evaluation',
+                                                     LATCHED_QOS)
+        self._turns = self.create_subscription(Turn, '/curiosity/turn', self._on_turn, TURN_QOS)
         self._trees = self.create_subscription(
-            InterestTree, '/curiosity/interest_tree', self._on_tree, TREE_QOS)
-        self.get_logger().info('wac up; following /curiosity/interest_tree')
+            InterestTree, '/curiosity/interest_tree', self._on_tree, LATCHED_QOS)
+        self._truth = self.create_subscription(
+            GroundTruth, '/cozmo/ground_truth', self._on_ground_truth, GROUND_TRUTH_QOS)
+        self.create_service(Classify, '/grounding/classify', self._classify)
+        self.create_service(LabelCategory, '/grounding/label_category', self._label)
+        self.create_service(Trigger, '/grounding/evaluate', self._evaluate)
+        self._publish_lexicon()
+        self.get_logger().info(
+            f'wac up; following /curiosity/turn and /curiosity/interest_tree; '
+            f'{len(lexicon)} words; serving /grounding/classify, /grounding/label_category, '
+            f'/grounding/evaluate')
+
+    # -- parameters ---------------------------------------------------------------------------
+
+    def _declare_parameters(self):
+        self.declare_parameter('negative_ratio', 1.0, ParameterDescriptor(
+            description='negatives sampled per positive exemplar, nearest categories first',
+            floating_point_range=_float_range(0.1, 50.0)))
+        self.declare_parameter('min_exemplars', 2, ParameterDescriptor(
+            description='a category with fewer exemplars gets no classifier',
+            integer_range=_int_range(1, 1000)))
+        self.declare_parameter('test_fraction', 0.2, ParameterDescriptor(
+            description="share of each category's exemplars held out by the evaluation",
+            floating_point_range=_float_range(0.05, 0.5)))
+        self.declare_parameter('seed', 0, ParameterDescriptor(
+            description='seed of every random choice (negatives, split, shuffled baseline)',
+            integer_range=_int_range(0, 2**31 - 1)))
+        self.declare_parameter('C', 1.0, ParameterDescriptor(
+            description='inverse L2 regularisation strength of each logistic regression',
+            floating_point_range=_float_range(1e-4, 1e4)))
+        self.declare_parameter('lexicon_file', '', ParameterDescriptor(
+            description='JSON (or YAML) file the words are loaded from at start and saved to '
+                        'after each label; empty = words kept in memory and on the topic only',
+            read_only=True))
+
+    def _grounding_parameters(self, overrides=None):
+        values = {name: self.get_parameter(name).value for name in TUNABLE}
+        values.update(overrides or {})
+        return GroundingParameters(**values)
+
+    def _on_parameters_set(self, parameters):
+        # Ranges are enforced by rclpy from the descriptors; the next request retrains.
+        changes = {p.name: p.value for p in parameters if p.name in TUNABLE}
+        if changes:
+            self.grounder.parameters = self._grounding_parameters(changes)
+        return SetParametersResult(successful=True)
+
+    def _load_lexicon(self):
+        path = self.get_parameter('lexicon_file').value
+        if not path:
+            return Lexicon()
+        path = pathlib.Path(path)
+        if not path.exists():
+            self.get_logger().info(f'lexicon file {path} does not exist yet; starting empty')
+            return Lexicon()
+        try:
+            lexicon = Lexicon.load(path)
+        except LexiconError as error:
+            raise ValueError(f"parameter 'lexicon_file': {error}") from None
+        self.get_logger().info(f'{len(lexicon)} words loaded from {path}')
+        return lexicon
+
+    # -- topics -------------------------------------------------------------------------------
+
+    def _on_turn(self, turn):
+        if turn.status != Turn.STATUS_OK or len(turn.observed_vector) == 0:
+            self.turns_ignored += 1     # the curiosity loop did not learn from it either
+            return
+        try:
+            self.grounder.add_turn(turn.index, turn.observed_vector, turn.frame_index)
+        except ValueError as error:
+            self.turns_rejected += 1
+            self.get_logger().warning(f'turn ignored: {error}', throttle_duration_sec=5.0)
 
     def _on_tree(self, tree):
-        self.categories = sorted(r.category_id for r in tree.regions if r.is_leaf)
-        self.get_logger().info(f'categories at turn {tree.turn_index}: {self.categories}')
+        before = self.grounder.categories
+        try:
+            categories = self.grounder.set_tree(tree.regions, tree.turn_index)
+        except CategoryTreeError as error:
+            self.get_logger().error(f'interest tree at turn {tree.turn_index} ignored: {error}')
+            return
+        if categories != before or self.grounder.tree.turn_index == 0:
+            self.get_logger().info(f'categories at turn {tree.turn_index}: {categories}')
+
+    def _on_ground_truth(self, truth):
+        try:
+            self.grounder.add_ground_truth(truth.frame_index, truth.object_names,
+                                           truth.image_area_fractions)
+        except ValueError as error:
+            self.get_logger().warning(f'ground truth of frame {truth.frame_index} ignored: '
+                                      f'{error}', throttle_duration_sec=5.0)
+
+    def _publish_lexicon(self):
+        self._lexicon_pub.publish(String(data=self.grounder.lexicon.to_json()))
+
+    def _log_retrain(self):
+        if self.grounder.retrain_count != self._last_retrain:
+            self._last_retrain = self.grounder.retrain_count
+            model = self.grounder.model()
+            self.get_logger().info(
+                f'retrained: {len(model.classes_)} classifiers over categories '
+                f'{self.grounder.categories}')
+
+    # -- services -----------------------------------------------------------------------------
+
+    def _classify(self, request, response):
+        response.prediction.header = request.observation.header
+        try:
+            answer = self.grounder.classify(request.observation.sensory_vector)
+        except (ValueError, NotTrainedError) as error:
+            response.success, response.message = False, str(error)
+            response.prediction.category_id = -1
+            return response
+        self._log_retrain()
+        p = response.prediction
+        p.category_id, p.word, p.confidence = answer.category_id, answer.word, answer.confidence
+        p.ranked_category_ids = answer.ranked_category_ids
+        p.ranked_confidences = answer.ranked_confidences
+        response.success = True
+        return response
+
+    def _label(self, request, response):
+        before = self.grounder.lexicon.words
+        try:
+            category, word = self.grounder.label(request.word, request.category_id,
+                                                 request.observation.sensory_vector)
+            self._save_lexicon()
+        except (ValueError, NotTrainedError, OSError) as error:
+            self.grounder.lexicon = Lexicon(before)         # a failed save changes nothing
+            response.success, response.message, response.category_id = False, str(error), -1
+            return response
+        self._log_retrain()
+        self._publish_lexicon()
+        self.get_logger().info(f"category {category} is now '{word}'")
+        response.success, response.category_id = True, category
+        return response
+
+    def _save_lexicon(self):
+        path = self.get_parameter('lexicon_file').value
+        if path:
+            try:
+                self.grounder.lexicon.save(path)
+            except OSError as error:
+                raise OSError(f'cannot save the lexicon to {path}: {error}') from None
+
+    def _evaluate(self, request, response):
+        try:
+            result = self.grounder.evaluate()
+        except ValueError as error:
+            response.success, response.message = False, str(error)
+            return response
+        report = render_markdown(result)
+        data = result.to_dict()
+        data['markdown'] = report
+        self._evaluation_pub.publish(String(data=json.dumps(data, sort_keys=True)))
+        exact = 'n/a' if result.exact_accuracy is None else f'{result.exact_accuracy:.3f}'
+        self.get_logger().info(
+            f'evaluation at turn {result.turn_index}: {len(result.evaluated_categories)} '
+            f'categories, paper-style exact {result.paper_exact_hits}/'
+            f'{len(result.paper_table)}, exact accuracy {exact}')
+        response.success, response.message = True, report
+        return response
+
+    def summary(self):
+        """Return a one-line account for the shutdown log."""
+        return (f'{len(self.grounder.categories)} categories, '
+                f'{len(self.grounder.dataset()[1])} exemplars, {len(self.grounder.lexicon)} '
+                f'words, {self.turns_ignored} turns ignored, {self.turns_rejected} rejected')
 
 
 def main(args=None):
@@ -48,11 +256,16 @@ def main(args=None):
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except (ValueError, ParameterException) as error:
+        print(f'wac: {error}', file=sys.stderr)
+        return 2
     finally:
+        summary = ''
         if node is not None:
+            summary = f' ({node.summary()})'
             node.destroy_node()
-            # After Ctrl-C the context is gone: log through the plain logger, not rosout.
-            rclpy.logging.get_logger('wac').info('wac shutting down')
+        # After Ctrl-C the context is gone: log through the plain logger, not rosout.
+        rclpy.logging.get_logger('wac').info(f'wac shutting down{summary}')
         rclpy.try_shutdown()
     return 0
 
