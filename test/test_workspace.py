@@ -44,7 +44,9 @@ def test_nodes_start_talk_and_stop_cleanly_on_ctrl_c(ros_env, tmp_path):
     try:
         for package, exe, _ in NODES:
             log = tmp_path / f'{exe}.log'
-            procs[exe] = (subprocess.Popen(['ros2', 'run', package, exe], env=ros_env,
+            # The recorder writes its bag into the test's folder, not the user's bags/.
+            extra = ['--ros-args', '-p', f'bag_root:={tmp_path}'] if exe == 'recorder' else []
+            procs[exe] = (subprocess.Popen(['ros2', 'run', package, exe, *extra], env=ros_env,
                                            stdout=log.open('w'), stderr=subprocess.STDOUT), log)
         for package, exe, up in NODES:
             assert _wait_for(procs[exe][1], up, 20), \

@@ -14,6 +14,19 @@
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <!-- the recorder's bags: rosbags and mcap come from PyPI (no rosdep keys) -->
+  <exec_depend>python3-rosbags</exec_depend>
+  <exec_depend>python3-mcap</exec_depend>
+  <!-- the experiment runner starts these nodes; the report draws with matplotlib -->
+  <exec_depend>cozmo_bridge</exec_depend>
+  <exec_depend>perception</exec_depend>
+  <exec_depend>grounding</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-sklearn</exec_depend>
 
   <test_depend>ament_flake8</test_depend>
   <test_depend>ament_pep257</test_depend>

@@ -14,7 +14,7 @@ setup(
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', sorted(glob.glob('config/*.yaml'))),
     ],
-    install_requires=['setuptools', 'numpy', 'scipy'],
+    install_requires=['setuptools', 'numpy', 'scipy', 'PyYAML', 'rosbags', 'mcap'],
     zip_safe=True,
     maintainer='Curious Cozmo maintainers',
     maintainer_email='maintainers@curious-cozmo.invalid',
@@ -28,6 +28,9 @@ setup(
         'console_scripts': [
             'curiosity = curiosity_core.node:main',
             'recorder = curiosity_core.recorder_node:main',
+            'experiment = curiosity_core.experiment:main',
+            'report = curiosity_core.report.cli:main',
+            'reindex = curiosity_core.recovery:main',
         ],
     },
 )

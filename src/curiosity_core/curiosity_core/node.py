@@ -9,6 +9,11 @@ publishes the Turn (/curiosity/turn) and the tree snapshot (/curiosity/interest_
 is retried `retries` times, then the turn is marked failed (Turn.STATUS_*) and the loop goes on;
 the model lives here, so a bridge or perception crash loses nothing learned so far.
 
+Each turn it also publishes the observation (/curiosity/observation, frame not attached) and
+the captured frame (/curiosity/frame), both stamped with the turn's stamp, for the recorder.
+With `resume_from` (a run's bag folder) it first re-derives the run's state from the recorded
+turns (curiosity_core.resume) and then goes on for `turns` more turns.
+
 Replay: the node learns from recorded turns (replay_turn_topic, e.g. a played bag's
 /curiosity/turn) and compares its regions with the recorded snapshots (replay_tree_topic),
 logging each verdict and publishing its own tree on /curiosity/replay/interest_tree.
@@ -20,16 +25,18 @@ completes, so callbacks (the pose, action and service responses) are never block
 import gc
 import sys
 import threading
+import time
 
 from curiosity_core.agent import InvalidObservation
 from curiosity_core.competence import COMPETENCES
 from curiosity_core.config import AgentConfig
 from curiosity_core.presets import PRESET_NAMES, preset_config
-from curiosity_core.qos import TREE_QOS, TURN_QOS
+from curiosity_core.qos import (TREE_PUBLISHER_QOS, TREE_QOS, TURN_DATA_QOS,
+                                TURN_PUBLISHER_QOS, TURN_QOS)
 from curiosity_core.replay import ReplayChecker
 from curiosity_core.split_rules import SPLIT_RULES
 from curiosity_msgs.action import ExecuteMotion
-from curiosity_msgs.msg import InterestTree, MotorCommand, Region, RobotPose, Turn
+from curiosity_msgs.msg import InterestTree, MotorCommand, Observation, Region, RobotPose, Turn
 from curiosity_msgs.srv import Perceive
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 import rclpy
@@ -37,9 +44,11 @@ from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from sensor_msgs.msg import Image
 
 MODES = ('live', 'replay')
 ACTION_NAME = '/cozmo/execute_motion'
+FRAME_ID = 'cozmo_camera'
 SERVICE_NAME = '/perception/perceive'
 REGION_FIELDS = ('id', 'parent_id', 'lower_child_id', 'upper_child_id', 'depth', 'is_leaf',
                  'category_id', 'lower_bounds', 'upper_bounds', 'split_axis', 'split_value',
@@ -88,6 +97,7 @@ class CuriosityNode(Node):
         self.action_timeout = p['action_timeout_s']
         self.service_timeout = p['service_timeout_s']
         self.return_to_centre = p['return_to_centre']
+        self.resume_from = p['resume_from']
         self.failed = 0
         self._stop = threading.Event()
         self._seen_bridge = False
@@ -143,6 +153,8 @@ class CuriosityNode(Node):
              {'integer_range': _ints(0, 100)}),
             ('return_to_centre', True, 'ask the bridge to return to the centre after capture',
              {}),
+            ('resume_from', '', "live: a run's bag folder (bags/<run-id>) to rebuild the state "
+             "from and go on for 'turns' more turns; '' = a fresh run", {}),
             ('replay_turn_topic', '/curiosity/turn', 'replay: topic of the recorded turns', {}),
             ('replay_tree_topic', '/curiosity/interest_tree',
              'replay: topic of the recorded interest-tree snapshots', {}),
@@ -197,11 +209,21 @@ class CuriosityNode(Node):
 
     def _start_live(self):
         from curiosity_core.agent import CuriosityAgent
-        self.agent = CuriosityAgent(self.config, self.seed)
-        self._turn_publisher = self.create_publisher(Turn, '/curiosity/turn', TURN_QOS)
+        resumed = ''
+        if self.resume_from:
+            self.agent, resumed = self._resume(self.resume_from)
+        else:
+            self.agent = CuriosityAgent(self.config, self.seed)
+        self._turn_publisher = self.create_publisher(Turn, '/curiosity/turn',
+                                                     TURN_PUBLISHER_QOS)
         self._tree_publisher = self.create_publisher(
-            InterestTree, '/curiosity/interest_tree', TREE_QOS)
-        self._tree_publisher.publish(self._tree_message(self.agent, 0))
+            InterestTree, '/curiosity/interest_tree', TREE_PUBLISHER_QOS)
+        self._observation_publisher = self.create_publisher(
+            Observation, '/curiosity/observation', TURN_DATA_QOS)
+        self._frame_publisher = self.create_publisher(Image, '/curiosity/frame', TURN_DATA_QOS)
+        self._tree_publisher.publish(self._tree_message(self.agent, max(0, self.agent.turns - 1)))
+        if resumed:
+            self.get_logger().info(resumed)
         self._motion = ActionClient(self, ExecuteMotion, ACTION_NAME)
         self._perceive = self.create_client(Perceive, SERVICE_NAME)
         self.get_logger().info(
@@ -212,6 +234,25 @@ class CuriosityNode(Node):
         self._loop = threading.Thread(target=self._run_live, name='curiosity-loop',
                                       daemon=True)
         self._loop.start()
+
+    def _resume(self, bag_dir):
+        from curiosity_core.bag_reader import lineage
+        from curiosity_core.recovery import BagError
+        from curiosity_core.resume import rederive
+        try:
+            chain = lineage(bag_dir)
+            turns = [turn for run in chain for turn in run.turns()]
+        except BagError as error:
+            raise ValueError(f"parameter 'resume_from': {error}") from None
+        recorded = {int(t.seed) for t in turns}
+        if recorded and recorded != {self.seed}:
+            raise ValueError(f"parameter 'resume_from': {bag_dir} was recorded with seed "
+                             f'{sorted(recorded)}; this node has seed {self.seed} (pass -p '
+                             f'seed:={min(recorded)})')
+        agent = rederive(self.config, self.seed, turns, where=str(bag_dir))
+        return agent, (f'resuming run {chain[-1].run_id}: re-derived {agent.turns} turns '
+                       f'({agent.learned} learned, {len(agent.tree.leaves)} categories) from '
+                       f'{len(chain)} bag(s); going on for {self.turns} more turns')
 
     def destroy_node(self):
         """Stop the loop and release the action client before the node."""
@@ -314,7 +355,9 @@ class CuriosityNode(Node):
                          f'({self.retries + 1} tries)')
 
     def _one_turn(self):
+        started = time.monotonic()
         proposal = self.agent.propose()
+        propose_time = time.monotonic() - started
         turn = Turn(index=proposal.turn_index, seed=self.seed,
                     goal=MotorCommand(rotation_deg=float(proposal.goal[0]),
                                       distance_mm=float(proposal.goal[1])),
@@ -322,10 +365,18 @@ class CuriosityNode(Node):
                     category_id=proposal.category_id, status=Turn.STATUS_OK)
         if proposal.prediction is not None:
             turn.predicted_vector = proposal.prediction.tolist()
+        result = observation = None
+        started = time.monotonic()
         try:
             result = self._execute(proposal.goal)
+            turn.motion_time_s = time.monotonic() - started
             turn.executed = result.executed
+            turn.capture_pose = result.capture_pose
+            turn.frame_index = result.frame_index
+            started = time.monotonic()
             observation = self._observe(result.frame)
+            turn.perception_time_s = time.monotonic() - started
+            started = time.monotonic()
             turn.object_present = observation.object_present
             turn.encoder_name = observation.encoder_name
             turn.observed_vector = list(observation.sensory_vector)
@@ -336,6 +387,7 @@ class CuriosityNode(Node):
             turn.predicted_vector = outcome.prediction.tolist()
             turn.competence = outcome.competence
             turn.learning_progress = outcome.learning_progress
+            turn.model_time_s = propose_time + time.monotonic() - started
         except TurnFailed as failure:
             if self._stop.is_set():
                 return
@@ -346,6 +398,15 @@ class CuriosityNode(Node):
                                       f'({self.failed} failed so far)')
         turn.region_count = len(self.agent.tree.leaves)
         turn.header.stamp = self.get_clock().now().to_msg()
+        if result is not None:
+            # The turn's data carry its stamp, so the recorder's topics pair up by stamp.
+            result.frame.header.stamp = turn.header.stamp
+            result.frame.header.frame_id = FRAME_ID
+            self._frame_publisher.publish(result.frame)
+        if observation is not None:
+            observation.header.stamp = turn.header.stamp
+            observation.frame_index = observation.frame_index or result.frame_index
+            self._observation_publisher.publish(observation)
         self._turn_publisher.publish(turn)
         self._tree_publisher.publish(self._tree_message(self.agent, proposal.turn_index))
 

@@ -10,3 +10,19 @@ TURN_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
 TREE_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.TRANSIENT_LOCAL,
                       history=HistoryPolicy.KEEP_LAST)
+# What the live node publishes with: the same, but transient local with a deep history, so a
+# recorder whose subscription matches a moment after the loop started (discovery is not
+# instant, and the loop does not wait for it) still gets every turn and snapshot. Volatile
+# subscribers (TURN_QOS, TREE_QOS) match these publishers too.
+TURN_PUBLISHER_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                                durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                                history=HistoryPolicy.KEEP_LAST)
+TREE_PUBLISHER_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                                durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                                history=HistoryPolicy.KEEP_LAST)
+# A turn's observation and captured frame (/curiosity/observation, /curiosity/frame), one each
+# per turn, for the recorder: reliable and kept for a late match as above (100 frames of
+# 320x240 rgb8 are 23 MB of history).
+TURN_DATA_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                           durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                           history=HistoryPolicy.KEEP_LAST)
