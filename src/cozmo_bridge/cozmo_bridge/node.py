@@ -30,6 +30,8 @@ from . import motion
 from .backend import BackendError, CubeNotFoundError
 from .sim.layout import default_layout_path, load_layout
 
+STREAM_INDEX_BASE = 1 << 40         # first frame_index of live stream frames
+
 BACKENDS = ('sim', 'cozmo')
 FRAME_ID = 'cozmo_camera'
 # Images: the publisher is reliable, subscribers pick (perception uses sensor-data QoS).
@@ -99,7 +101,10 @@ class BridgeNode(Node):
         self._busy_lock = threading.Lock()
         # Set on Ctrl-C: a running motion stops at its next step instead of outliving the node.
         self.stopping = threading.Event()
-        self._frame_index = 0
+        # Frames are numbered per kind: a captured frame's index is its capture count, the same
+        # in every run with the same seed; live stream frames, whose number depends on timing,
+        # count from STREAM_INDEX_BASE so that the two never collide.
+        self._frame_counts = {'capture': 0, 'stream': 0}
         self._frame_lock = threading.Lock()
 
         self._image_pub = self.create_publisher(Image, '/cozmo/camera/image_raw', IMAGE_QOS)
@@ -239,11 +244,11 @@ class BridgeNode(Node):
         except BackendError as error:
             self.get_logger().warning(f'pose unavailable: {error}', throttle_duration_sec=5.0)
 
-    def _publish_frame(self, capture):
-        """Publish a capture on the camera topic (and its ground truth); return (Image, index)."""
+    def _publish_frame(self, capture, kind='capture'):
+        """Publish a frame on the camera topic (and its ground truth); return (Image, index)."""
         with self._frame_lock:
-            index = self._frame_index
-            self._frame_index += 1
+            index = self._frame_counts[kind] + (STREAM_INDEX_BASE if kind == 'stream' else 0)
+            self._frame_counts[kind] += 1
         image = image_msg(capture.rgb, self.get_clock().now().to_msg())
         self._image_pub.publish(image)
         if self._truth_pub is not None and capture.in_view is not None:
@@ -259,7 +264,7 @@ class BridgeNode(Node):
             self.get_logger().warning(f'camera: {error}', throttle_duration_sec=5.0)
             return
         if capture is not None and not self._busy:
-            self._publish_frame(capture)
+            self._publish_frame(capture, kind='stream')
 
     # -- actions ------------------------------------------------------------------------------
 
