@@ -22,7 +22,7 @@ import time
 import yaml
 
 from curiosity_core.experiment_plan import (Checkpoints, commands, default_domain_id,
-                                            make_plan, RECORDERS)
+                                            DOMAIN_BASE, DOMAIN_SPAN, make_plan, RECORDERS)
 from curiosity_core.presets import PRESET_NAMES
 
 STOP_TIMEOUT_S = 10.0       # SIGINT -> SIGTERM
@@ -170,6 +170,41 @@ class Progress:
         if self.tty:
             self.stream.write('\r\033[K' + self.line() + '\n')
             self.stream.flush()
+
+
+def free_domain_id(first, span=DOMAIN_SPAN, listen_s=1.2):
+    """
+    Return the first ROS_DOMAIN_ID from `first` on (wrapping in the run range) with no node.
+
+    Two runs on one domain would drive each other's robots (a goal answered by the other
+    run's bridge changes this run's turns), so the runner listens on each candidate first.
+    """
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.signals import SignalHandlerOptions
+    for step in range(span):
+        candidate = DOMAIN_BASE + (first - DOMAIN_BASE + step) % span
+        context = Context()
+        rclpy.init(context=context, domain_id=candidate,
+                   signal_handler_options=SignalHandlerOptions.NO)
+        try:
+            node = rclpy.create_node(f'_experiment_probe_{os.getpid()}', context=context,
+                                     enable_rosout=False)
+            deadline = time.monotonic() + listen_s
+            busy = False
+            while time.monotonic() < deadline and not busy:
+                time.sleep(0.1)
+                busy = any(name != node.get_name()
+                           for name, _ in node.get_node_names_and_namespaces())
+            node.destroy_node()
+        finally:
+            rclpy.try_shutdown(context=context)
+        if not busy:
+            return candidate
+        print(f'ROS_DOMAIN_ID {candidate} is in use by other nodes; trying the next',
+              file=sys.stderr, flush=True)
+    raise RuntimeError(f'every ROS_DOMAIN_ID in {DOMAIN_BASE}..{DOMAIN_BASE + span - 1} is '
+                       'in use; pass --domain-id')
 
 
 class Runner:
@@ -422,7 +457,13 @@ def main(argv=None):
         print(f'experiment: {error}', file=sys.stderr)
         return 2
     pathlib.Path(args.out).mkdir(parents=True, exist_ok=True)
-    runner = Runner(default_domain_id() if args.domain_id is None else args.domain_id)
+    try:
+        domain_id = (free_domain_id(default_domain_id()) if args.domain_id is None
+                     else args.domain_id)
+    except RuntimeError as error:
+        print(f'experiment: {error}', file=sys.stderr)
+        return 2
+    runner = Runner(domain_id)
     results = []
     try:
         for plan in plans:
