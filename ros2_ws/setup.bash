@@ -12,7 +12,7 @@ _cc_root="$(dirname "$_cc_ws")"
 
 if [ ! -x "$_cc_root/.venv/bin/python" ] || [ ! -f "$_cc_ws/install/setup.bash" ]; then
   echo "ros2_ws/setup.bash: the workspace is not built; run $_cc_ws/bootstrap.sh first" >&2
-  unset _cc_ws _cc_root
+  unset _cc_ws _cc_root _cc_nounset
   return 1 2>/dev/null || exit 1
 fi
 
@@ -38,8 +38,11 @@ case ":${CMAKE_PREFIX_PATH:-}:" in
   *) export CMAKE_PREFIX_PATH="$VIRTUAL_ENV${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}" ;;
 esac
 
+# colcon's scripts read unset variables: source them without `set -u` (restored after).
+case $- in *u*) _cc_nounset=1; set +u ;; *) _cc_nounset=0 ;; esac
 # shellcheck disable=SC1091
 COLCON_CURRENT_PREFIX="$_cc_ws/install" . "$_cc_ws/install/setup.bash"
+[ "$_cc_nounset" = 1 ] && set -u
 
 export COLCON_DEFAULTS_FILE="$_cc_ws/colcon_defaults.yaml"
 export RMW_IMPLEMENTATION="${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
@@ -52,4 +55,4 @@ export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-0}"
 # Faster discovery announcements (see the file); a user's own profile wins.
 export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$_cc_ws/fastdds_profile.xml}"
 
-unset _cc_ws _cc_root
+unset _cc_ws _cc_root _cc_nounset

@@ -9,6 +9,7 @@ the robot moves), the pose on /cozmo/pose and, in the simulator, each frame's gr
 """
 
 import math
+import signal
 import sys
 import threading
 import time
@@ -24,6 +25,7 @@ from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallb
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import Image
 
 from . import motion
@@ -276,6 +278,11 @@ class BridgeNode(Node):
             self._busy = True
             return True
 
+    @property
+    def busy(self):
+        """Whether a motion or recentre goal is running."""
+        return self._busy
+
     def _release(self):
         with self._busy_lock:
             self._busy = False
@@ -405,8 +412,13 @@ class BridgeNode(Node):
 
 
 def main(args=None):
-    """Run the node until Ctrl-C."""
-    rclpy.init(args=args)
+    """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
+    # The signals only ask the loop to stop: the context stays valid until a running motion has
+    # aborted and its result has gone out, so nothing is published into a dead context.
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    asked_to_stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: asked_to_stop.set())
     node = None
     executor = None
     try:
@@ -415,9 +427,16 @@ def main(args=None):
         executor = MultiThreadedExecutor(num_threads=4)
         executor.add_node(node)
         # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
-        while rclpy.ok():
+        while rclpy.ok() and not asked_to_stop.is_set():
             executor.spin_once(timeout_sec=0.2)
-    except (KeyboardInterrupt, ExternalShutdownException):
+        node.stopping.set()
+        deadline = time.monotonic() + 5.0
+        while rclpy.ok() and node.busy and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        settle = time.monotonic() + 0.3        # the aborted goal's result goes out meanwhile
+        while rclpy.ok() and time.monotonic() < settle:
+            executor.spin_once(timeout_sec=0.05)
+    except ExternalShutdownException:
         pass
     except ValueError as error:
         print(f'bridge: {error}', file=sys.stderr)
@@ -426,11 +445,9 @@ def main(args=None):
         if node is not None:
             node.stopping.set()
         if executor is not None:
-            # Lets a running goal callback see `stopping` and return before the node goes.
             executor.shutdown(timeout_sec=5.0)
         if node is not None:
             node.destroy_node()
-            # After Ctrl-C the context is gone: log through the plain logger, not rosout.
             rclpy.logging.get_logger('bridge').info('bridge shutting down')
         rclpy.try_shutdown()
     return 0
