@@ -227,8 +227,15 @@ def test_a_resumed_run_goes_on_as_the_uninterrupted_run(ros_env, tmp_path):
         assert (mine.goal.rotation_deg, mine.goal.distance_mm, mine.competence) == (
             theirs.goal.rotation_deg, theirs.goal.distance_mm, theirs.competence)
     from curiosity_core.bag_reader import region_dict
-    assert [region_dict(r) for r in run.trees()[-1].regions] == \
-        [region_dict(r) for r in _jsonl_last_tree(tmp_path / 'whole-peers.jsonl').regions]
+    # The peers' record of the uninterrupted run may stop a snapshot short of its end (it is
+    # stopped right after the last turn): compare the latest snapshot both runs hold, keyed by
+    # the number of turns in the tree (the root's point count).
+    whole_trees = {t.regions[0].point_count: t
+                   for t in _jsonl_trees(tmp_path / 'whole-peers.jsonl')}
+    shared = [t for t in run.trees() if t.regions[0].point_count in whole_trees]
+    assert shared and shared[-1].regions[0].point_count >= 29
+    assert [region_dict(r) for r in shared[-1].regions] == \
+        [region_dict(r) for r in whole_trees[shared[-1].regions[0].point_count].regions]
     refused = subprocess.run(['ros2', 'run', 'curiosity_core', 'curiosity', '--ros-args', '-p',
                               'seed:=6', '-p', f'resume_from:={parent}'], env=ros_env,
                              capture_output=True, text=True, timeout=30, cwd=tmp_path)
@@ -236,12 +243,12 @@ def test_a_resumed_run_goes_on_as_the_uninterrupted_run(ros_env, tmp_path):
     assert 'Traceback' not in refused.stderr
 
 
-def _jsonl_last_tree(path):
+def _jsonl_trees(path):
     from curiosity_msgs.msg import InterestTree
     from rclpy.serialization import deserialize_message
     lines = [json.loads(line) for line in path.read_text().splitlines()]
-    last = [item for item in lines if item['kind'] == 'tree'][-1]
-    return deserialize_message(base64.b64decode(last['data']), InterestTree)
+    return [deserialize_message(base64.b64decode(item['data']), InterestTree)
+            for item in lines if item['kind'] == 'tree']
 
 
 def play(bag):
