@@ -8,40 +8,17 @@ mode fed with the recorded messages.
 import base64
 import json
 import re
-import signal
 import subprocess
 import sys
 import time
 
 from conftest import ROOT
+from procs import wait_for_log as _wait_for, stop_processes as _stop
 from curiosity_msgs.msg import InterestTree, Turn
 from rclpy.serialization import deserialize_message
 
 PEERS = ROOT / 'src' / 'curiosity_core' / 'test' / 'fake_peers.py'
 TURNS = 10
-
-
-def _wait_for(path, pattern, timeout):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if re.search(pattern, path.read_text()):
-            return True
-        time.sleep(0.1)
-    return False
-
-
-def _stop(procs):
-    for proc in procs:
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-    codes = []
-    for proc in procs:
-        try:
-            codes.append(proc.wait(timeout=15))
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            codes.append(proc.wait())
-    return codes
 
 
 def _recorded(path):
@@ -55,8 +32,8 @@ def _recorded(path):
 
 def test_live_loop_then_replay(ros_env, tmp_path):
     record = tmp_path / 'turns.jsonl'
-    peers_log, live_log, replay_log = (tmp_path / n for n in ('peers.log', 'live.log',
-                                                               'replay.log'))
+    peers_log, live_log, replay_log = (tmp_path / n
+                                       for n in ('peers.log', 'live.log', 'replay.log'))
     params = ['-p', 'seed:=3', '-p', 'preset:=experiment2']
     procs = []
     try:

@@ -19,32 +19,10 @@ import sys
 import time
 
 from conftest import ROOT
+from procs import wait_for_log as _wait_for, stop_processes as _stop
 
 PEERS = ROOT / 'src' / 'curiosity_core' / 'test' / 'fake_peers.py'
 TURN, TREE = '/curiosity/turn', '/curiosity/interest_tree'
-
-
-def _wait_for(path, pattern, timeout):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if path.exists() and re.search(pattern, path.read_text()):
-            return True
-        time.sleep(0.1)
-    return False
-
-
-def _stop(procs):
-    for proc in procs:
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-    codes = []
-    for proc in procs:
-        try:
-            codes.append(proc.wait(timeout=15))
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            codes.append(proc.wait())
-    return codes
 
 
 class Graph:

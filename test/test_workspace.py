@@ -10,6 +10,7 @@ import subprocess
 import time
 
 from conftest import ROOT
+from procs import wait_for_log as _wait_for
 import pytest
 
 # (package, executable, a line its log shows once it is up)
@@ -28,15 +29,6 @@ TALK = {
     'recorder': r'interest tree at turn \d+: \d+ regions, \d+ categories',
     'wac': r'categories at turn \d+: \[[\d, ]+\]',
 }
-
-
-def _wait_for(path, pattern, timeout):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if re.search(pattern, path.read_text()):
-            return True
-        time.sleep(0.1)
-    return False
 
 
 def test_nodes_start_talk_and_stop_cleanly_on_ctrl_c(ros_env, tmp_path):
