@@ -19,6 +19,7 @@ import yaml
 
 from curiosity_core.bag_layout import TREE_TOPIC, TURN_TOPIC, typestore_from_bag
 from curiosity_core.recovery import BagError, storage_problem
+from curiosity_core.replay import region_dict  # noqa: F401 (readers of a bag compare with it)
 from curiosity_core.run_metadata import decode_run_info
 
 
@@ -128,16 +129,3 @@ def lineage(bag_dir):
             raise BagError(f'{parent.path}: its parents form a loop')
         seen.add(parent.path.resolve())
         chain.insert(0, parent)
-
-
-def region_dict(region):
-    """Return a deserialized Region as the dict CuriosityAgent.regions() gives."""
-    out = {}
-    for name in ('id', 'parent_id', 'lower_child_id', 'upper_child_id', 'depth', 'is_leaf',
-                 'category_id', 'split_axis', 'split_value', 'point_count',
-                 'learning_progress', 'max_leaf_progress'):
-        out[name] = getattr(region, name)
-    for name in ('lower_bounds', 'upper_bounds', 'point_turn_indices'):
-        out[name] = [value.item() if hasattr(value, 'item') else value
-                     for value in getattr(region, name)]
-    return out

@@ -33,7 +33,7 @@ from curiosity_core.config import AgentConfig
 from curiosity_core.presets import PRESET_NAMES, preset_config
 from curiosity_core.qos import (TREE_PUBLISHER_QOS, TREE_QOS, TURN_DATA_QOS,
                                 TURN_PUBLISHER_QOS, TURN_QOS)
-from curiosity_core.replay import ReplayChecker
+from curiosity_core.replay import region_dict, ReplayChecker
 from curiosity_core.split_rules import SPLIT_RULES
 from curiosity_msgs.action import ExecuteMotion
 from curiosity_msgs.msg import InterestTree, MotorCommand, Observation, Region, RobotPose, Turn
@@ -50,9 +50,6 @@ MODES = ('live', 'replay')
 ACTION_NAME = '/cozmo/execute_motion'
 FRAME_ID = 'cozmo_camera'
 SERVICE_NAME = '/perception/perceive'
-REGION_FIELDS = ('id', 'parent_id', 'lower_child_id', 'upper_child_id', 'depth', 'is_leaf',
-                 'category_id', 'lower_bounds', 'upper_bounds', 'split_axis', 'split_value',
-                 'point_count', 'point_turn_indices', 'learning_progress', 'max_leaf_progress')
 
 
 def _floats(low, high):
@@ -61,14 +58,6 @@ def _floats(low, high):
 
 def _ints(low, high):
     return [IntegerRange(from_value=low, to_value=high, step=1)]
-
-
-def region_to_dict(region):
-    """Return a Region message as the dict InterestTree.regions() gives."""
-    out = {name: getattr(region, name) for name in REGION_FIELDS}
-    for name in ('lower_bounds', 'upper_bounds', 'point_turn_indices'):
-        out[name] = list(out[name])
-    return out
 
 
 class TurnFailed(Exception):
@@ -445,7 +434,7 @@ class CuriosityNode(Node):
             self.get_logger().warning('replay: parameters differ from the recording: '
                                       + '; '.join(mismatch))
         self._report(self.checker.on_snapshot(tree.turn_index,
-                                              [region_to_dict(r) for r in tree.regions]))
+                                              [region_dict(r) for r in tree.regions]))
 
     def _report(self, checks):
         for check in checks:

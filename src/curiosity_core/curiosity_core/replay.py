@@ -14,6 +14,19 @@ from curiosity_core.agent import CuriosityAgent, InvalidObservation
 from curiosity_core.interest_tree import diff_regions
 
 
+def region_dict(region):
+    """Return a Region message (rclpy or rosbags) as the dict CuriosityAgent.regions() gives."""
+    out = {}
+    for name in ('id', 'parent_id', 'lower_child_id', 'upper_child_id', 'depth', 'is_leaf',
+                 'category_id', 'split_axis', 'split_value', 'point_count',
+                 'learning_progress', 'max_leaf_progress'):
+        out[name] = getattr(region, name)
+    for name in ('lower_bounds', 'upper_bounds', 'point_turn_indices'):
+        out[name] = [value.item() if hasattr(value, 'item') else value
+                     for value in getattr(region, name)]
+    return out
+
+
 @dataclass
 class SnapshotCheck:
     """The verdict on one recorded snapshot."""
