@@ -44,8 +44,7 @@ def test_live_loop_then_replay(ros_env, tmp_path):
         assert _wait_for(peers_log, 'fake robot up', 20), peers_log.read_text()
         procs.append(subprocess.Popen(
             ['ros2', 'run', 'curiosity_core', 'curiosity', '--ros-args', *params,
-             # The fake robot sometimes answers in over 1 s (it runs 3-5 turns/s): only the
-             # dropped goal (8 s) may exceed the time-out.
+             # Only the dropped goal (8 s) may exceed the time-out.
              '-p', f'turns:={TURNS}', '-p', 'action_timeout_s:=4.0',
              '-p', 'service_timeout_s:=1.0', '-p', 'retries:=0'],
             env=ros_env, stdout=live_log.open('w'), stderr=subprocess.STDOUT))

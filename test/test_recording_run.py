@@ -79,8 +79,8 @@ def _run(graph, name, params, turns, recorder=True, recorder_params=()):
     peers = graph.peers(f'{name}-peers')
     rec = graph.recorder(f'{name}-recorder', *recorder_params) if recorder else None
     cur, log = graph.curiosity(name, *params, '-p', f'turns:={turns}')
-    # The fake peers run at 3–5 turns/s (the real bridge at 20–30): 300 turns need minutes.
-    assert _wait_for(log, rf'{turns} turns done', 240), log.read_text()
+    # The fake peers answer ~28 turns/s here; the limit leaves room for a loaded CI machine.
+    assert _wait_for(log, rf'{turns} turns done', 120), log.read_text()
     time.sleep(0.5)                                    # the last messages reach the recorder
     codes = _stop([cur] + ([rec[0]] if rec else []))
     _stop([peers])

@@ -309,9 +309,11 @@ class CuriosityNode(Node):
                                                           distance_mm=float(goal[1])),
                                      return_to_centre=self.return_to_centre)
         request.time_allowance = Duration(seconds=self.action_timeout).to_msg()
+        unaccepted = 0
         for attempt in range(self.retries + 1):
             sent = self._motion.send_goal_async(request)
             if not self._wait(sent, self.service_timeout):
+                unaccepted += 1
                 continue
             handle = sent.result()
             if not handle.accepted:
@@ -325,9 +327,16 @@ class CuriosityNode(Node):
                 raise TurnFailed(Turn.STATUS_MOTION_FAILED,
                                  f'bridge error {answer.error_code}: {answer.error_msg}')
             return answer
-        raise TurnFailed(Turn.STATUS_MOTION_TIMEOUT,
-                         f'no motion result within {self.action_timeout:g} s '
-                         f'({self.retries + 1} tries)')
+        # Say which wait ran out: the goal's acceptance (service_timeout_s) or its result.
+        tries = self.retries + 1
+        if unaccepted == tries:
+            reason = f'the bridge did not accept the goal within {self.service_timeout:g} s'
+        elif unaccepted:
+            reason = (f'no motion result within {self.action_timeout:g} s '
+                      f'({unaccepted} goals not accepted within {self.service_timeout:g} s)')
+        else:
+            reason = f'no motion result within {self.action_timeout:g} s'
+        raise TurnFailed(Turn.STATUS_MOTION_TIMEOUT, f'{reason} ({tries} tries)')
 
     def _observe(self, frame):
         for attempt in range(self.retries + 1):

@@ -28,11 +28,11 @@ from curiosity_msgs.msg import InterestTree, Observation, RobotPose, Turn
 from curiosity_msgs.srv import Perceive
 import rclpy
 from rclpy.action import ActionServer
-from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message, serialize_message
+from rclpy.task import Future
 
 TURN_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 TREE_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -48,15 +48,13 @@ class FakeRobot(Node):
         self.args = args
         self.goals = 0
         self.perceptions = 0
-        self.group = ReentrantCallbackGroup()
         self.lock = threading.Lock()
         self.out = open(args.record, 'w') if args.record else None
         self.pose = self.create_publisher(RobotPose, '/cozmo/pose', 10)
         self.create_timer(0.2, lambda: self.pose.publish(RobotPose()))
         self.action = ActionServer(self, ExecuteMotion, '/cozmo/execute_motion',
-                                   self._execute, callback_group=self.group)
-        self.service = self.create_service(Perceive, '/perception/perceive', self._perceive,
-                                           callback_group=self.group)
+                                   self._execute)
+        self.service = self.create_service(Perceive, '/perception/perceive', self._perceive)
         self.create_subscription(Turn, '/curiosity/turn', lambda m: self._record('turn', m),
                                  TURN_QOS)
         self.create_subscription(InterestTree, '/curiosity/interest_tree',
@@ -72,12 +70,12 @@ class FakeRobot(Node):
                 'data': base64.b64encode(serialize_message(message)).decode()}) + '\n')
             self.out.flush()
 
-    def _execute(self, handle):
+    async def _execute(self, handle):
         with self.lock:
             self.goals += 1
             number = self.goals
         if number == self.args.drop_goal:
-            time.sleep(self.args.drop_seconds)          # longer than the node's time-out
+            await self._later(self.args.drop_seconds)   # longer than the node's time-out
         result = ExecuteMotion.Result(error_code=ExecuteMotion.Result.ERROR_NONE)
         result.executed = handle.request.command
         result.frame.header.frame_id = repr(handle.request.command.rotation_deg)
@@ -86,6 +84,18 @@ class FakeRobot(Node):
         result.frame.data = bytes(36)
         handle.succeed()
         return result
+
+    def _later(self, seconds):
+        # A future done after `seconds`, from a one-shot timer: the dropped goal waits without
+        # holding the (single) executor thread, so every other goal is answered at once.
+        future = Future()
+
+        def fire():
+            timer.cancel()
+            self.destroy_timer(timer)
+            future.set_result(None)
+        timer = self.create_timer(seconds, fire)
+        return future
 
     def _perceive(self, request, response):
         with self.lock:
@@ -146,9 +156,7 @@ def main():
     try:
         if args.role == 'robot':
             node = FakeRobot(args)
-            executor = MultiThreadedExecutor(num_threads=4)
-            executor.add_node(node)
-            executor.spin()
+            rclpy.spin(node)
         else:
             node = Player(args.file)        # publishing needs no spinning
             node.play()
