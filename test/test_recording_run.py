@@ -79,7 +79,7 @@ def _run(graph, name, params, turns, recorder=True, recorder_params=()):
     peers = graph.peers(f'{name}-peers')
     rec = graph.recorder(f'{name}-recorder', *recorder_params) if recorder else None
     cur, log = graph.curiosity(name, *params, '-p', f'turns:={turns}')
-    # The fake peers answer ~28 turns/s here; the limit leaves room for a loaded CI machine.
+    # The fake peers answer ~60 turns/s here; the limit leaves room for a loaded CI machine.
     assert _wait_for(log, rf'{turns} turns done', 120), log.read_text()
     time.sleep(0.5)                                    # the last messages reach the recorder
     codes = _stop([cur] + ([rec[0]] if rec else []))
@@ -154,7 +154,8 @@ def test_sigkill_of_the_recorder_then_reindex_keeps_every_written_turn(ros_env, 
         graph.peers('kill-peers')
         rec, rec_log = graph.recorder('kill-recorder', '-p', 'split_turns:=10', '-p',
                                       'run_id:=killed')
-        _, log = graph.curiosity('kill', '-p', 'seed:=1', '-p', 'turns:=80')
+        # The fake peers answer ~60 turns/s: 400 turns outlast the kill by seconds.
+        _, log = graph.curiosity('kill', '-p', 'seed:=1', '-p', 'turns:=400')
         assert _wait_for(log, 'starting the loop', 20), log.read_text()
         deadline = time.monotonic() + 30           # two files finished: 20 turns written
         while not (tmp_path / 'bags' / 'killed' / 'killed_1.mcap').exists():
@@ -163,7 +164,7 @@ def test_sigkill_of_the_recorder_then_reindex_keeps_every_written_turn(ros_env, 
         time.sleep(0.3)
         rec.send_signal(signal.SIGKILL)
         rec.wait()
-        assert _wait_for(log, '80 turns done', 60), log.read_text()
+        assert _wait_for(log, '400 turns done', 60), log.read_text()
     finally:
         graph.stop()
     bag = tmp_path / 'bags' / 'killed'
@@ -173,7 +174,7 @@ def test_sigkill_of_the_recorder_then_reindex_keeps_every_written_turn(ros_env, 
     assert re.search(r'metadata.yaml: rebuilt from \d+ files', out.stdout), out.stdout
     recovered = RunBag(bag).turns()
     published = _jsonl_turns(tmp_path / 'kill-peers.jsonl')
-    assert 20 <= len(recovered) < 80
+    assert 20 <= len(recovered) < 400
     assert [t.index for t in recovered] == list(range(len(recovered)))
     for mine, theirs in zip(recovered, published):
         assert (mine.goal.rotation_deg, mine.competence) == (theirs.goal.rotation_deg,

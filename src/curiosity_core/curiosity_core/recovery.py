@@ -85,7 +85,9 @@ class Scan:
         with open(self.path, 'rb') as handle:
             data = handle.read()
         if not data:
-            raise BagError(f'{self.path}: is empty')
+            # A file the recorder had just opened when it died: nothing to lose, not an error.
+            self.problem = 'is empty'
+            return
         if data[:8] != MAGIC[:min(8, len(data))]:
             raise BagError(f'{self.path}: is not an MCAP file (bad magic)')
         try:

@@ -180,6 +180,21 @@ def test_reindex_reads_a_truncated_file_as_far_as_it_goes(tmp_path, cut):
     assert RunBag(bag).turns()[-1].index == len(indices) - 1
 
 
+def test_reindex_leaves_out_an_empty_file_the_recorder_had_just_opened(tmp_path):
+    # SIGKILL right after the recorder opened the next split: a 0-byte file in the staging
+    # folder. It holds nothing, so reindex drops it and keeps the rest.
+    bag = tmp_path / 'run'
+    write_run(bag, 20, split_turns=10)
+    opened = bag / STAGING / 'run_2' / 'run_2.mcap'
+    opened.parent.mkdir(parents=True)
+    opened.write_bytes(b'')
+    report = reindex(bag)
+    assert any('run_2.mcap: no message could be read (is empty); left out' in line
+               for line in report), report
+    assert turn_indices(bag) == list(range(20)) and not (bag / STAGING).exists()
+    assert not (bag / 'run_2.mcap').exists()
+
+
 def test_reindex_of_a_whole_bag_changes_nothing_it_counts(tmp_path):
     bag = tmp_path / 'run'
     write_run(bag, 12, split_turns=5)
