@@ -19,6 +19,7 @@ which are not public API: pinned by rosbags 0.11.x; the tests read the files bac
 import os
 import pathlib
 import shutil
+import struct
 
 from rosbags.rosbag2 import StoragePlugin, Writer
 import yaml
@@ -86,14 +87,28 @@ def write_metadata(bag_dir, document):
     os.replace(tmp, path)
 
 
+def header_stamp_ns(data):
+    """Return the header stamp (ns) of a CDR message whose first field is a std_msgs/Header."""
+    # Bytes 0-3: the CDR encapsulation (byte 1 odd: little endian); then sec int32, nanosec
+    # uint32. Reading them directly costs nothing beside deserialising a 230 KB frame.
+    if len(data) < 12:
+        return None
+    sec, nanosec = struct.unpack_from('<iI' if data[1] & 1 else '>iI', data, 4)
+    return sec * 1_000_000_000 + nanosec
+
+
 class BagWriter:
     """
     Writes serialized messages of fixed topics into a split rosbag2 MCAP folder.
 
     topics: {topic: (msgtype, [rosbags Qos])}; typestore: a rosbags Typestore that knows every
-    msgtype. A file is finished after `split_turns` messages on `turn_topic` (0: never) -- right
-    after the snapshot on `tree_topic` that follows the last of them, so a turn and its tree
-    share a file -- or once it holds `split_bytes` bytes (0: never), as rosbag2's --max-bag-size.
+    msgtype. A file is finished once it holds `split_turns` messages on `turn_topic` (0: never)
+    and a message of a later turn arrives, or once it holds `split_bytes` bytes (0: never), as
+    rosbag2's --max-bag-size. "Later" is read from the messages' own header stamps: a turn's
+    frame, observation and Turn share its stamp and its tree snapshot is stamped after it, but
+    they travel on four topics and may arrive in any order (a 230 KB frame often comes after
+    the small tree). So a turn's messages share a file however late its frame comes, and the
+    next turn's first message opens the next file.
     """
 
     def __init__(self, bag_dir, run_id, topics, typestore, custom_data=None, *,
@@ -110,8 +125,10 @@ class BagWriter:
         self.topics = {}
         for topic, (msgtype, qos) in topics.items():
             msgdef, _ = typestore.generate_msgdef(msgtype, ros_version=2)
+            fields = typestore.fielddefs[msgtype][1]
+            stamped = bool(fields) and fields[0][0] == 'header'
             self.topics[topic] = {'type': msgtype, 'qos': list(qos), 'msgdef': msgdef,
-                                  'hash': typestore.hash_rihs01(msgtype)}
+                                  'hash': typestore.hash_rihs01(msgtype), 'stamped': stamped}
         self.finished = []            # per-file records for merge_metadata
         self.counts = {topic: 0 for topic in self.topics}
         self._writer = None
@@ -153,14 +170,15 @@ class BagWriter:
             for topic, meta in self.topics.items()}
         self._writer = writer
         self._file = {'path': f'{stem}.mcap', 'start_ns': 2**63 - 1, 'end_ns': 0,
-                      'counts': {}, 'turns': 0}
+                      'counts': {}, 'turns': 0, 'last_turn_ns': -1, 'snapshot_after_it': False}
 
     def write(self, topic, timestamp_ns, data):
         """Write one serialized (CDR) message; it is on disk when this returns."""
         if topic not in self.topics:
             raise KeyError(f"topic '{topic}' is not one of the bag's: {sorted(self.topics)}")
-        if topic == self.turn_topic and self._split_due():
-            self.split()                 # no snapshot came after the last turn of the file
+        stamp = header_stamp_ns(data) if self.topics[topic]['stamped'] else None
+        if self._split_due() and self._starts_a_later_turn(topic, stamp):
+            self.split()
         if self._writer is None:
             self._open_file()
         self._writer.write(self._connections[topic], timestamp_ns, data)
@@ -174,9 +192,19 @@ class BagWriter:
         self.counts[topic] += 1
         if topic == self.turn_topic:
             record['turns'] += 1
-        if (topic == self.tree_topic and self._split_due()) or (
-                self.split_bytes and storage.bio.tell() >= self.split_bytes):
+        if stamp is not None and topic == self.turn_topic and stamp > record['last_turn_ns']:
+            record['last_turn_ns'], record['snapshot_after_it'] = stamp, False
+        elif stamp is not None and topic == self.tree_topic and stamp > record['last_turn_ns']:
+            record['snapshot_after_it'] = True
+        if self.split_bytes and storage.bio.tell() >= self.split_bytes:
             self.split()
+
+    def _starts_a_later_turn(self, topic, stamp):
+        # Stamped after the file's last turn: its snapshot (stamped after it) if none came yet,
+        # else the next turn's frame, observation, Turn or snapshot.
+        if stamp is None or stamp <= self._file['last_turn_ns']:
+            return False
+        return topic != self.tree_topic or self._file['snapshot_after_it']
 
     def _split_due(self):
         return bool(self._file and self.split_turns

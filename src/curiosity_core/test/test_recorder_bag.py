@@ -5,7 +5,8 @@ import multiprocessing
 import os
 import signal
 
-from curiosity_core.bag_layout import bag_topics, curiosity_typestore, FRAME_TOPIC, TURN_TOPIC
+from curiosity_core.bag_layout import (bag_topics, curiosity_typestore, FRAME_TOPIC,
+                                       TREE_TOPIC, TURN_TOPIC)
 from curiosity_core.bag_reader import RunBag
 from curiosity_core.bag_writer import BagWriter, STAGING
 from curiosity_core.recovery import BagError, main as reindex_main, reindex
@@ -71,6 +72,28 @@ def write_run(path, turns, split_turns=10, close=True, frames=True, custom_data=
     if close:
         writer.close()
     return writer
+
+
+def test_a_late_frame_stays_with_its_turn_and_a_later_turn_opens_the_next_file(tmp_path):
+    # Four topics arrive in any order: here each turn's frame comes after its tree snapshot.
+    from synthetic_bag import message
+    writer = BagWriter(tmp_path / 'run', 'run', bag_topics(), STORE, info(), split_turns=2)
+    for index in range(5):
+        stamp = (index + 1) * 10**8
+        tree = message(STORE, 'curiosity_msgs/msg/InterestTree', turn_index=index,
+                       header={'stamp': {'sec': 0, 'nanosec': stamp + 1000}})
+        writer.write(TURN_TOPIC, stamp + 1, turn_cdr(index))
+        writer.write(TREE_TOPIC, stamp + 2, bytes(STORE.serialize_cdr(
+            tree, 'curiosity_msgs/msg/InterestTree')))
+        writer.write(FRAME_TOPIC, stamp + 3, frame_cdr(index))
+    writer.close()
+    files = sorted((tmp_path / 'run').glob('*.mcap'))
+    assert [f.name for f in files] == ['run_0.mcap', 'run_1.mcap', 'run_2.mcap']
+    for number, path in enumerate(files):
+        with open(path, 'rb') as handle:
+            topics = [channel.topic for _, channel, _ in make_reader(handle).iter_messages()]
+        turns = 1 if number == 2 else 2
+        assert topics == [TURN_TOPIC, TREE_TOPIC, FRAME_TOPIC] * turns, (path, topics)
 
 
 def turn_indices(path):
