@@ -108,10 +108,11 @@ class InterestTree:
         index = self.motor.append(x)
         self.competences.append(competence)
         self.turn_indices.append(index if turn_index is None else turn_index)
+        coordinates = x.tolist()          # plain floats: compared once per level below
         node = self.root
         path = []
         while True:
-            if (node.is_leaf and node.count >= self.max_points_per_region
+            if (node.lower is None and node.count >= self.max_points_per_region
                     and node.depth < self.max_depth):
                 self._split(node)
             node.count += 1
@@ -123,7 +124,7 @@ class InterestTree:
                 break
             node._progress = None
             path.append(node)
-            node = node.upper if x[node.axis] >= node.split_value else node.lower
+            node = node.upper if coordinates[node.axis] >= node.split_value else node.lower
         for visited in reversed(path):
             visited.max_leaf_progress = max(visited.lower.max_leaf_progress,
                                             visited.upper.max_leaf_progress)

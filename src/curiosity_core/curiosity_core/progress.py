@@ -16,7 +16,7 @@ def learning_progress(competences, window):
     """Return the progress of the last `window` values of competences (oldest first)."""
     # Plain floats and fsum: a window is at most a few dozen values, where numpy's per-call
     # overhead dominates; fsum is correctly rounded, so the result does not depend on order.
-    recent = [float(c) for c in competences][-window:]
+    recent = list(competences)[-window:]
     n = len(recent)
     if n <= 1:
         return 0.0

@@ -29,6 +29,8 @@ from scipy.linalg.lapack import dgesdd
 from curiosity_core.growing_array import GrowingArray
 from curiosity_core.neighbours import IncrementalNeighbours
 
+_EPS = float(np.finfo(np.float64).eps)
+
 
 class LWLRModel:
     """Forward model motor -> sensory, learned one (m, s) pair at a time."""
@@ -41,6 +43,9 @@ class LWLRModel:
         self.sensory_bounds = (float(sensory_bounds[0]), float(sensory_bounds[1]))
         self.sensory_dim = sensory_dim
         self.neighbours = IncrementalNeighbours(motor_dims)
+        # The rows [1, m] of the regression's design matrix, kept beside the points so a
+        # prediction gathers them instead of building them (a turn's cost is per-call overhead).
+        self._design = GrowingArray(motor_dims + 1)
         self._sensory = None if sensory_dim is None else GrowingArray(sensory_dim, np.float32)
 
     def __len__(self):
@@ -68,7 +73,12 @@ class LWLRModel:
         s = np.asarray(s, np.float32)
         self.set_sensory_dim(len(s))
         self._sensory.append(s)
-        self.neighbours.add(np.asarray(m, np.float64))
+        m = np.asarray(m, np.float64)
+        self.neighbours.add(m)
+        row = np.empty(self.motor_dims + 1)
+        row[0] = 1.0
+        row[1:] = m
+        self._design.append(row)
 
     def predict(self, m, rng):
         """Return the predicted sensory vector for motor command m (float32)."""
@@ -77,11 +87,14 @@ class LWLRModel:
         if self.bootstrapping:
             low, high = self.sensory_bounds
             return (low + (high - low) * rng.random(self.sensory_dim)).astype(np.float32)
-        m = np.asarray(m, np.float64)
         distances, indices = self.neighbours.query(m, self.k)
         weights = self.weights(distances, self.sigma, self.motor_dims)
-        design = np.hstack([np.ones((len(indices), 1)), self.neighbours.points.values[indices]])
-        hat = self.hat_weights(weights[:, None] * design, np.concatenate(([1.0], m)))
+        design = self._design.values[indices]          # a copy: fancy indexing
+        design *= weights[:, None]
+        query = np.empty(self.motor_dims + 1)
+        query[0] = 1.0
+        query[1:] = m
+        hat = self.hat_weights(design, query)
         # ŷ = q β with β the minimum-norm solution of (W X) β = W Y, so ŷ = (h ∘ w)ᵀ Y:
         # O(k·D) for a D-dimensional sensory space, no k x D least-squares solve.
         return ((hat * weights) @ self._sensory.values[indices]).astype(np.float32)
@@ -99,17 +112,22 @@ class LWLRModel:
         u, s, vt, info = dgesdd(weighted_design, full_matrices=0)
         if info != 0:
             u, s, vt = np.linalg.svd(weighted_design, full_matrices=False)
-        cutoff = np.finfo(np.float64).eps * max(weighted_design.shape) * (s[0] if len(s) else 0)
-        inverse = np.divide(1.0, s, out=np.zeros_like(s), where=s > cutoff)
+        cutoff = _EPS * max(weighted_design.shape) * (s[0] if len(s) else 0)
+        inverse = 1.0 / np.maximum(s, cutoff)     # s[0] > 0: the weights (column 0) sum to 1
+        inverse[s <= cutoff] = 0.0
         return u @ (inverse * (vt @ query))
 
     @staticmethod
     def weights(distances, sigma, motor_dims):
         """Return Explauto's normalised Gaussian weights of the neighbour distances."""
-        w = np.exp(-(distances * distances) / (2.0 * sigma * sigma))
+        w = distances * distances
+        w /= -2.0 * sigma * sigma                 # = -(d²) / (2σ²), bit for bit
+        np.exp(w, out=w)
         total = w.sum()
         if total == 0.0:
             return np.full(len(distances), 1.0 / len(distances))
-        w = w / total
-        w[w * total <= total * 1e-10 / motor_dims] = 0.0
+        w /= total
+        small = w * total <= total * 1e-10 / motor_dims
+        if small.any():
+            w[small] = 0.0
         return w

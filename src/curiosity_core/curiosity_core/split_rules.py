@@ -11,9 +11,10 @@ later — with midpoint candidates and continuous goals this never happens).
 
 - best_interest: Explauto's 'best_interest_diff' (Baranes & Oudeyer 2013). Candidates are the
   midpoints of consecutive sorted values; the winner maximises |L| * |G| * |P(L) - P(G)|, with P
-  the learning progress of a side (progress.learning_progress). Explauto draws random
-  candidates instead when a region holds more than max_points_per_region points; its tree never
-  reaches that branch (a leaf splits when it holds exactly the limit), so it is left out.
+  the learning progress of a side (progress.learning_progress; sides_progress computes it for
+  every candidate at once). Explauto draws random candidates instead when a region holds more
+  than max_points_per_region points; its tree never reaches that branch (a leaf splits when it
+  holds exactly the limit), so it is left out.
 - variance_cosine: the paper's rule (experiments 2 and 3). Same candidates; for each side the
   population variance of the pairwise cosine similarities of its sensory vectors (100 when the
   side has fewer than 2 vectors); the winner maximises |L| * |G| / (var_L + var_G) (+inf when
@@ -28,7 +29,6 @@ Ties go to the first (lowest) candidate, as np.argmax does in Explauto.
 import numpy as np
 
 from curiosity_core.competence import cosine_similarity_matrix
-from curiosity_core.progress import learning_progress
 
 # Variance given to a side with fewer than 2 vectors (the authors' constant).
 SMALL_SIDE_VARIANCE = 100.0
@@ -45,14 +45,30 @@ def best_interest(values, competences, vectors, low, high, window):
     values = np.asarray(values, np.float64)
     competences = np.asarray(competences, np.float64)
     candidates = midpoint_candidates(values)
-    fitness = np.empty(len(candidates))
-    for i, candidate in enumerate(candidates):
-        lower = values < candidate
-        n_lower = int(lower.sum())
-        fitness[i] = n_lower * (len(values) - n_lower) * abs(
-            learning_progress(competences[lower], window)
-            - learning_progress(competences[~lower], window))
+    lower = values[None, :] < candidates[:, None]          # (candidate, point in time order)
+    n_lower = lower.sum(axis=1)
+    fitness = n_lower * (len(values) - n_lower) * np.abs(
+        sides_progress(lower, competences, window) - sides_progress(~lower, competences, window))
     return float(candidates[np.argmax(fitness)])
+
+
+def sides_progress(members, competences, window):
+    """
+    Return progress.learning_progress of each row's side, for all rows at once.
+
+    members: boolean (rows, n), True where a point (time order, oldest first) is on the side.
+    Equal to learning_progress(competences[row], window) for every row up to summation
+    rounding; one pass of array operations instead of two Python calls per candidate.
+    """
+    from_newest = np.cumsum(members[:, ::-1], axis=1)[:, ::-1]     # 1 = the side's newest
+    count = np.minimum(members.sum(axis=1), window)[:, None]        # the window actually used
+    half = count // 2
+    newer = members & (from_newest <= count - half)
+    older = members & (from_newest > count - half) & (from_newest <= count)
+    with np.errstate(divide='ignore', invalid='ignore'):
+        progress = np.abs((newer * competences).sum(axis=1) / (count - half)[:, 0]
+                          - (older * competences).sum(axis=1) / half[:, 0])
+    return np.where(count[:, 0] <= 1, 0.0, progress)
 
 
 def pairwise_variance_by_prefix(similarity):

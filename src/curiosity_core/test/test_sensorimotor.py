@@ -95,7 +95,7 @@ def test_index_is_rebuilt_on_a_doubling_schedule_not_every_turn():
         index.add(p)
         assert len(index.points) - index._indexed < index.buffer_limit()
     # No tree up to BRUTE_FORCE_MAX points, then a rebuild every BUFFER_PER_ROOT * sqrt(N)
-    # points: about (sqrt(6000) - sqrt(1024)) / (BUFFER_PER_ROOT / 2) = 45 rebuilds, not N.
+    # points: about (sqrt(6000) - sqrt(BRUTE_FORCE_MAX)) / (BUFFER_PER_ROOT / 2) rebuilds, not N.
     expected = (math.sqrt(n) - math.sqrt(neighbours.BRUTE_FORCE_MAX)) \
         / (neighbours.BUFFER_PER_ROOT / 2)
     assert index.rebuilds <= 2 + 1.2 * expected
