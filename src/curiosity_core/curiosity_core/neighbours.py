@@ -20,7 +20,7 @@ from scipy.spatial import cKDTree
 from curiosity_core.growing_array import GrowingArray
 
 BRUTE_FORCE_MAX = 2048
-BUFFER_PER_ROOT = 2
+BUFFER_PER_ROOT = 4
 
 
 class IncrementalNeighbours:
@@ -47,7 +47,9 @@ class IncrementalNeighbours:
         self._columns[:, index] = x
         buffered = len(self.points) - self._indexed
         if buffered >= self.buffer_limit():
-            self._tree = cKDTree(self.points.values.copy())
+            # Unbalanced, uncompacted: builds twice as fast here, queries as fast.
+            self._tree = cKDTree(self.points.values.copy(), balanced_tree=False,
+                                 compact_nodes=False)
             self._indexed = len(self.points)
             self.rebuilds += 1
         return index
