@@ -1,5 +1,5 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""Entry point of the `ros2` command: run, pkg, topic, node, interface and bag."""
+"""Entry point of the `ros2` command: run, pkg, topic, node, service, param, interface, bag."""
 
 import argparse
 import os
@@ -14,8 +14,8 @@ DESCRIPTION = ('ros2 is an extensible command-line tool for ROS 2.\n'
 
 
 def _commands():
-    from curiosity_ros2cli.verbs import bag, interface, node, pkg, run, topic
-    return (bag, interface, node, pkg, run, topic)
+    from curiosity_ros2cli.verbs import bag, interface, node, param, pkg, run, service, topic
+    return (bag, interface, node, param, pkg, run, service, topic)
 
 
 class Parser(argparse.ArgumentParser):

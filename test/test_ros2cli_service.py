@@ -1,0 +1,89 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""`ros2 service list|type|find|call` against a SetBool server in another process."""
+
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from test_ros2cli import child_env, FIXTURES, ros2, ros2_command, ros2_until, stop
+
+SERVER = FIXTURES / 'server.py'
+SERVICE = '/ros2cli_test/set_bool'
+TYPE = 'std_srvs/srv/SetBool'
+
+
+@pytest.fixture(scope='module')
+def server(_localhost_dds):
+    """Run the SetBool server for the whole module."""
+    proc = subprocess.Popen([sys.executable, str(SERVER), '--service', SERVICE],
+                            env=child_env(), text=True, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    line = proc.stdout.readline()
+    if line.strip() != 'ready':
+        out, err = stop(proc, signal.SIGTERM)
+        pytest.fail(f'server did not start: {line}{out}{err}')
+    try:
+        yield proc
+    finally:
+        stop(proc, signal.SIGTERM)
+
+
+def test_list_type_and_find_see_the_service(server):
+    listed = ros2_until(lambda r: SERVICE in r.stdout, 'service', 'list', '-t')
+    assert f'{SERVICE} [{TYPE}]' in listed.stdout.splitlines(), listed.stdout
+    # The node's parameter services are there too, as in the real ros2.
+    assert '/ros2cli_test_server/get_parameters [rcl_interfaces/srv/GetParameters]' \
+        in listed.stdout
+    count = ros2('service', 'list', '-c')
+    assert int(count.stdout) == len([line for line in listed.stdout.splitlines() if line])
+    assert ros2('service', 'type', SERVICE).stdout.strip() == TYPE
+    assert SERVICE in ros2('service', 'find', TYPE).stdout.split()
+    assert SERVICE in ros2('service', 'find', 'std_srvs/SetBool').stdout.split()
+    missing = ros2('service', 'type', '/ros2cli_test/nothing', '--spin-time', '1')
+    assert missing.returncode == 1 and 'Unknown service: /ros2cli_test/nothing' in missing.stderr
+
+
+def test_call_sends_the_yaml_values_and_prints_the_response(server):
+    result = ros2('service', 'call', SERVICE, TYPE, '{data: true}')
+    assert result.returncode == 0, result.stderr
+    assert 'requester: making request: std_srvs.srv.SetBool_Request(data=True)' \
+        in result.stdout
+    assert "response:\nstd_srvs.srv.SetBool_Response(success=True, message='got True (#" \
+        in result.stdout
+    result = ros2('service', 'call', SERVICE, 'std_srvs/SetBool')    # defaults: data false
+    assert 'SetBool_Response(success=False' in result.stdout, result.stdout + result.stderr
+
+
+@pytest.mark.parametrize('args, error', [
+    ((TYPE, '{nope: 1}'), "Failed to populate field: 'SetBool_Request' has no field 'nope'"),
+    ((TYPE, '{data: [unclosed'), 'The passed value is not valid YAML'),
+    ((TYPE, '[1, 2]'), 'The passed value needs to be a dictionary in YAML format'),
+    (('std_srvs/srv/Nope',), 'The passed service type is invalid'),
+    (('std_msgs/msg/String',), 'The passed service type is invalid'),
+])
+def test_bad_input_is_an_error_message_not_a_traceback(server, args, error):
+    result = ros2('service', 'call', SERVICE, *args)
+    assert result.returncode == 1 and error in result.stderr, result.stderr
+    assert 'Traceback' not in result.stderr
+
+
+def test_call_of_an_absent_service_gives_up_after_the_timeout(_localhost_dds):
+    started = time.monotonic()
+    result = ros2('service', 'call', '/ros2cli_test/absent', TYPE, '--timeout', '1.5')
+    assert result.returncode == 1
+    assert "service '/ros2cli_test/absent' did not become available within 1.5 s" \
+        in result.stderr
+    assert time.monotonic() - started < 15
+
+
+def test_call_at_a_rate_repeats_until_ctrl_c(server):
+    proc = subprocess.Popen(ros2_command() + ['service', 'call', SERVICE, TYPE, '{data: true}',
+                                              '-r', '10'],
+                            env=child_env(), text=True, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    time.sleep(4.0)
+    out, err = stop(proc, signal.SIGINT)
+    assert proc.returncode == 0, err
+    assert out.count('response:') >= 3 and 'Traceback' not in err, out + err
