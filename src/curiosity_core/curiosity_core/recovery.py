@@ -208,8 +208,12 @@ def _old_custom_data(bag_dir):
         return None
 
 
-def reindex(bag_dir):
-    """Rebuild bag_dir's storage files and metadata.yaml; return the lines of a report."""
+def reindex(bag_dir, any_bag=False):
+    """
+    Rebuild bag_dir's storage files and metadata.yaml; return the lines of a report.
+
+    Only this project's run bags unless any_bag (`ros2 bag reindex` takes any MCAP bag).
+    """
     bag_dir = pathlib.Path(bag_dir)
     if not bag_dir.is_dir():
         raise BagError(f'{bag_dir}: is not a folder')
@@ -219,7 +223,8 @@ def reindex(bag_dir):
         raise BagError(f'{bag_dir}: holds no MCAP storage file (*.mcap) to reindex')
     scans = [(path, Scan(path)) for path in finished + staged]
     for _, scan in scans:
-        scan.check_project()
+        if not any_bag:
+            scan.check_project()
     topics = _topic_info(scan for _, scan in scans)
     custom_data = _old_custom_data(bag_dir)
     if custom_data is None:

@@ -1,5 +1,5 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""`ros2 bag info`; `ros2 bag record` and `ros2 bag play` live in bag_record/bag_play.py."""
+"""`ros2 bag info|reindex`; `ros2 bag record` and `play` live in bag_record.py, bag_play.py."""
 
 import datetime
 import os
@@ -19,6 +19,11 @@ def add_command(commands):
     parser.add_argument('-s', '--storage', default='', help='Storage implementation of bag '
                         '(accepted for compatibility; it is detected)')
     parser.set_defaults(func=_info)
+    parser = verbs.add_parser('reindex', help='Reconstruct metadata file for a bag')
+    parser.add_argument('bag_path', help='Bag to reindex')
+    parser.add_argument('-s', '--storage', default='', help='Storage implementation of bag '
+                        '(accepted for compatibility; MCAP only)')
+    parser.set_defaults(func=_reindex)
     bag_play.add_verb(verbs)
     bag_record.add_verb(verbs)
 
@@ -37,6 +42,24 @@ def open_bag(path):
             detail = detail[:157] + '...'
         return f"ros2 bag: cannot read the bag '{path}': {detail}"
     return reader
+
+
+def _reindex(args):
+    # curiosity_core's recovery reads what it can of every MCAP file (a crashed recorder's
+    # last file has no summary), rewrites the damaged ones and writes metadata.yaml.
+    try:
+        from curiosity_core.recovery import BagError, reindex
+    except ImportError:
+        return ('ros2 bag reindex: needs the curiosity_core package of this workspace '
+                '(source ros2_ws/setup.bash)')
+    if args.storage not in ('', 'mcap'):
+        return f"ros2 bag reindex: storage '{args.storage}' is not supported (MCAP only)"
+    try:
+        for line in reindex(args.bag_path, any_bag=True):
+            print(line)
+    except (BagError, OSError) as error:
+        return f'ros2 bag reindex: {error}'
+    return 0
 
 
 def format_size(size):
