@@ -108,11 +108,13 @@ class BagWriter:
     frame, observation and Turn share its stamp and its tree snapshot is stamped after it, but
     they travel on four topics and may arrive in any order (a 230 KB frame often comes after
     the small tree). So a turn's messages share a file however late its frame comes, and the
-    next turn's first message opens the next file.
+    next turn's first message on one of those topics (`turn_data_topics`, `turn_topic`,
+    `tree_topic`) opens the next file: messages after the last turn stay in the last file.
     """
 
     def __init__(self, bag_dir, run_id, topics, typestore, custom_data=None, *,
                  turn_topic='/curiosity/turn', tree_topic='/curiosity/interest_tree',
+                 turn_data_topics=('/curiosity/frame', '/curiosity/observation'),
                  split_turns=100, split_bytes=0):
         self.bag_dir = pathlib.Path(bag_dir)
         self.run_id = run_id
@@ -120,6 +122,9 @@ class BagWriter:
         self.custom_data = {str(k): str(v) for k, v in (custom_data or {}).items()}
         self.turn_topic = turn_topic
         self.tree_topic = tree_topic
+        # Only a turn's own messages open the next file; the rest (ground truth of stream
+        # frames, the lexicon) goes into the file being written.
+        self.turn_data_topics = frozenset(turn_data_topics) | {turn_topic, tree_topic}
         self.split_turns = split_turns
         self.split_bytes = split_bytes
         self.topics = {}
@@ -202,7 +207,8 @@ class BagWriter:
     def _starts_a_later_turn(self, topic, stamp):
         # Stamped after the file's last turn: its snapshot (stamped after it) if none came yet,
         # else the next turn's frame, observation, Turn or snapshot.
-        if stamp is None or stamp <= self._file['last_turn_ns']:
+        if topic not in self.turn_data_topics or stamp is None \
+                or stamp <= self._file['last_turn_ns']:
             return False
         return topic != self.tree_topic or self._file['snapshot_after_it']
 

@@ -6,7 +6,7 @@ import os
 import signal
 
 from curiosity_core.bag_layout import (bag_topics, curiosity_typestore, FRAME_TOPIC,
-                                       TREE_TOPIC, TURN_TOPIC)
+                                       GROUND_TRUTH_TOPIC, TREE_TOPIC, TURN_TOPIC)
 from curiosity_core.bag_reader import RunBag
 from curiosity_core.bag_writer import BagWriter, STAGING
 from curiosity_core.recovery import BagError, main as reindex_main, reindex
@@ -86,14 +86,19 @@ def test_a_late_frame_stays_with_its_turn_and_a_later_turn_opens_the_next_file(t
         writer.write(TREE_TOPIC, stamp + 2, bytes(STORE.serialize_cdr(
             tree, 'curiosity_msgs/msg/InterestTree')))
         writer.write(FRAME_TOPIC, stamp + 3, frame_cdr(index))
+    # The bridge's ground truth goes on after the last turn: it opens no file of its own.
+    truth = message(STORE, 'curiosity_msgs/msg/GroundTruth',
+                    header={'stamp': {'sec': 9, 'nanosec': 0}})
+    writer.write(GROUND_TRUTH_TOPIC, 10**10, bytes(STORE.serialize_cdr(
+        truth, 'curiosity_msgs/msg/GroundTruth')))
     writer.close()
     files = sorted((tmp_path / 'run').glob('*.mcap'))
     assert [f.name for f in files] == ['run_0.mcap', 'run_1.mcap', 'run_2.mcap']
     for number, path in enumerate(files):
         with open(path, 'rb') as handle:
             topics = [channel.topic for _, channel, _ in make_reader(handle).iter_messages()]
-        turns = 1 if number == 2 else 2
-        assert topics == [TURN_TOPIC, TREE_TOPIC, FRAME_TOPIC] * turns, (path, topics)
+        expected = [TURN_TOPIC, TREE_TOPIC, FRAME_TOPIC] * (1 if number == 2 else 2)
+        assert topics == expected + ([GROUND_TRUTH_TOPIC] if number == 2 else []), topics
 
 
 def turn_indices(path):
