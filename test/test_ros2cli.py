@@ -112,7 +112,8 @@ def talker(_localhost_dds):
 def test_help_lists_commands_and_unknown_command_fails():
     result = ros2('--help')
     assert result.returncode == 0, result.stderr
-    for command in ('bag', 'interface', 'node', 'param', 'pkg', 'run', 'service', 'topic'):
+    for command in ('action', 'bag', 'interface', 'node', 'param', 'pkg', 'run', 'service',
+                    'topic'):
         assert command in result.stdout
     result = ros2('frobnicate')
     assert result.returncode == 2

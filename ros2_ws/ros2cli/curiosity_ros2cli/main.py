@@ -1,5 +1,5 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""Entry point of the `ros2` command: run, pkg, topic, node, service, param, interface, bag."""
+"""Entry point of `ros2`: run, pkg, topic, node, service, action, param, interface, bag."""
 
 import argparse
 import os
@@ -14,8 +14,9 @@ DESCRIPTION = ('ros2 is an extensible command-line tool for ROS 2.\n'
 
 
 def _commands():
-    from curiosity_ros2cli.verbs import bag, interface, node, param, pkg, run, service, topic
-    return (bag, interface, node, param, pkg, run, service, topic)
+    from curiosity_ros2cli.verbs import (action, bag, interface, node, param, pkg, run, service,
+                                         topic)
+    return (action, bag, interface, node, param, pkg, run, service, topic)
 
 
 class Parser(argparse.ArgumentParser):
