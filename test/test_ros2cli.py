@@ -5,7 +5,8 @@ The venv's `ros2` command (ros2_ws/ros2cli) across real process boundaries.
 A publisher process (ros2cli_fixtures/talker.py) runs per module; `ros2 topic/node/bag ...`
 run as subprocesses against it, on this test session's own ROS_DOMAIN_ID and on localhost.
 The child processes load the project's Fast DDS profile (ros2_ws/fastdds_profile.xml), so that a
-late discovery reply costs 0.3 s instead of up to 3 s. Every child has a timeout and is stopped by its pid.
+late discovery reply costs 0.3 s instead of up to 3 s. Every child has a timeout and is stopped
+by its pid.
 """
 
 import contextlib
