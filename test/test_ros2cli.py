@@ -85,6 +85,21 @@ def spawn(cmd, env=None):
             stop(proc, signal.SIGTERM, timeout=5)
 
 
+@contextlib.contextmanager
+def fixture_process(script, *args, what=None):
+    """Run a fixture script until the block ends; it must print 'ready' once it serves."""
+    proc = subprocess.Popen([sys.executable, str(script), *map(str, args)], env=child_env(),
+                            text=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    line = proc.stdout.readline()
+    if line.strip() != 'ready':
+        out, err = stop(proc, signal.SIGTERM)
+        pytest.fail(f'{what or script.name} did not start: {line}{out}{err}')
+    try:
+        yield proc
+    finally:
+        stop(proc, signal.SIGTERM)
+
+
 def start_talker(topic, kind, name, rate=20.0):
     """Start a talker child and wait for its 'ready' (publisher created)."""
     proc = subprocess.Popen(

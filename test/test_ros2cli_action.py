@@ -5,11 +5,11 @@ import re
 import select
 import signal
 import subprocess
-import sys
 import time
 
 import pytest
-from test_ros2cli import child_env, FIXTURES, ros2, ros2_command, ros2_until, stop
+from test_ros2cli import (child_env, fixture_process, FIXTURES, ros2, ros2_command, ros2_until,
+                          stop)
 
 SERVER = FIXTURES / 'action_server.py'
 SERVER_NODE = '/ros2cli_test_action_server'
@@ -31,17 +31,8 @@ def test_help_lists_the_action_verbs():
 @pytest.fixture(scope='module')
 def server(_localhost_dds):
     """Run the ExecuteMotion server for the whole module."""
-    proc = subprocess.Popen([sys.executable, str(SERVER), '--action', ACTION],
-                            env=child_env(), text=True, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE)
-    line = proc.stdout.readline()
-    if line.strip() != 'ready':
-        out, err = stop(proc, signal.SIGTERM)
-        pytest.fail(f'action server did not start: {line}{out}{err}')
-    try:
+    with fixture_process(SERVER, '--action', ACTION, what='action server') as proc:
         yield proc
-    finally:
-        stop(proc, signal.SIGTERM)
 
 
 def test_list_type_and_info_see_the_action(server):

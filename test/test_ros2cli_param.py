@@ -7,18 +7,13 @@ One node with parameters of each kind (ros2cli_fixtures/params_node.py) runs for
 own ROS_DOMAIN_ID and on localhost.
 """
 
-import signal
-import subprocess
-import sys
-
 import pytest
 from rclpy.parameter import parameter_dict_from_yaml_file
 import yaml
 
-from test_ros2cli import child_env
+from test_ros2cli import fixture_process
 from test_ros2cli import FIXTURES
 from test_ros2cli import ros2
-from test_ros2cli import stop
 
 PARAMS_NODE = FIXTURES / 'params_node.py'
 NODE = '/ros2cli_test_params'
@@ -27,16 +22,8 @@ NODE = '/ros2cli_test_params'
 @pytest.fixture(scope='module')
 def params_node(_localhost_dds):
     """Run the parameter node for the whole module."""
-    proc = subprocess.Popen([sys.executable, str(PARAMS_NODE)], env=child_env(), text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    line = proc.stdout.readline()
-    if line.strip() != 'ready':
-        out, err = stop(proc, signal.SIGTERM)
-        pytest.fail(f'params node did not start: {line}{out}{err}')
-    try:
+    with fixture_process(PARAMS_NODE, what='params node') as proc:
         yield proc
-    finally:
-        stop(proc, signal.SIGTERM)
 
 
 def ok(*args):

@@ -3,11 +3,11 @@
 
 import signal
 import subprocess
-import sys
 import time
 
 import pytest
-from test_ros2cli import child_env, FIXTURES, ros2, ros2_command, ros2_until, stop
+from test_ros2cli import (child_env, fixture_process, FIXTURES, ros2, ros2_command, ros2_until,
+                          stop)
 
 SERVER = FIXTURES / 'server.py'
 SERVICE = '/ros2cli_test/set_bool'
@@ -17,17 +17,8 @@ TYPE = 'std_srvs/srv/SetBool'
 @pytest.fixture(scope='module')
 def server(_localhost_dds):
     """Run the SetBool server for the whole module."""
-    proc = subprocess.Popen([sys.executable, str(SERVER), '--service', SERVICE],
-                            env=child_env(), text=True, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE)
-    line = proc.stdout.readline()
-    if line.strip() != 'ready':
-        out, err = stop(proc, signal.SIGTERM)
-        pytest.fail(f'server did not start: {line}{out}{err}')
-    try:
+    with fixture_process(SERVER, '--service', SERVICE, what='server') as proc:
         yield proc
-    finally:
-        stop(proc, signal.SIGTERM)
 
 
 def test_list_type_and_find_see_the_service(server):

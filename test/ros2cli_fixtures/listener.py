@@ -7,14 +7,13 @@ curiosity_ros2cli.dyntypes from the bag's stored definitions, deserialized by ro
 """
 
 import argparse
-import signal
 import sys
 import time
 
-import rclpy
 from rclpy.qos import QoSProfile
 from rclpy.qos import QoSReliabilityPolicy
-from rclpy.signals import SignalHandlerOptions
+
+import fixture_node
 
 
 def _value(msg):
@@ -32,11 +31,7 @@ def main(argv=None):
     parser.add_argument('topics', nargs='+', metavar='TOPIC=TYPE')
     parser.add_argument('--bag', help='bag whose definitions describe types not installed')
     args = parser.parse_args(argv)
-    stop = []
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda number, frame: stop.append(number))
-    rclpy.init(args=[], signal_handler_options=SignalHandlerOptions.NO)
-    node = rclpy.create_node('ros2cli_test_listener')
+    node, stop = fixture_node.start('ros2cli_test_listener')
     store = None
     for spec in args.topics:
         topic, type_name = spec.split('=')
@@ -64,12 +59,7 @@ def main(argv=None):
             node.create_subscription(
                 cls, topic, lambda raw, show=show, name=type_name: show(
                     store.deserialize_cdr(raw, name)), qos, raw=True)
-    print('ready', flush=True)
-    while not stop:
-        rclpy.spin_once(node, timeout_sec=0.05)
-    node.destroy_node()
-    rclpy.try_shutdown()
-    return 0
+    return fixture_node.serve(node, stop)
 
 
 if __name__ == '__main__':

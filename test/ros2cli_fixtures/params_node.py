@@ -2,16 +2,15 @@
 """A node with parameters of every common kind, for the tests of `ros2 param`."""
 
 import argparse
-import signal
 import sys
 
 from rcl_interfaces.msg import FloatingPointRange
 from rcl_interfaces.msg import IntegerRange
 from rcl_interfaces.msg import ParameterDescriptor
 from rcl_interfaces.msg import SetParametersResult
-import rclpy
 from rclpy.parameter import Parameter
-from rclpy.signals import SignalHandlerOptions
+
+import fixture_node
 
 
 def reject_negative_integers(parameters):
@@ -47,18 +46,9 @@ def main(argv=None):
     parser.add_argument('--name', default='ros2cli_test_params')
     args, ros_args = parser.parse_known_args(argv)
 
-    stop = []
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda number, frame: stop.append(number))
-    rclpy.init(args=['prog'] + ros_args, signal_handler_options=SignalHandlerOptions.NO)
-    node = rclpy.create_node(args.name)
+    node, stop = fixture_node.start(args.name, ros_args)
     declare(node)
-    print('ready', flush=True)
-    while not stop:
-        rclpy.spin_once(node, timeout_sec=0.05)
-    node.destroy_node()
-    rclpy.try_shutdown()
-    return 0
+    return fixture_node.serve(node, stop)
 
 
 if __name__ == '__main__':

@@ -2,12 +2,11 @@
 """A std_srvs/SetBool server for the ros2 command's tests: answers 'got <data> (#<n>)'."""
 
 import argparse
-import signal
 import sys
 
-import rclpy
-from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import SetBool
+
+import fixture_node
 
 
 def main(argv=None):
@@ -17,11 +16,7 @@ def main(argv=None):
     parser.add_argument('--name', default='ros2cli_test_server')
     args = parser.parse_args(argv)
 
-    stop = []
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda number, frame: stop.append(number))
-    rclpy.init(args=[], signal_handler_options=SignalHandlerOptions.NO)
-    node = rclpy.create_node(args.name)
+    node, stop = fixture_node.start(args.name)
     calls = [0]
 
     def answer(request, response):
@@ -31,12 +26,7 @@ def main(argv=None):
         return response
 
     node.create_service(SetBool, args.service, answer)
-    print('ready', flush=True)
-    while not stop:
-        rclpy.spin_once(node, timeout_sec=0.05)
-    node.destroy_node()
-    rclpy.try_shutdown()
-    return 0
+    return fixture_node.serve(node, stop)
 
 
 if __name__ == '__main__':

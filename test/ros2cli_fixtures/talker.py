@@ -2,12 +2,11 @@
 """A tiny publisher for the ros2 command's tests: std_msgs/String or curiosity MotorCommand."""
 
 import argparse
-import signal
 import sys
 
-import rclpy
 from rclpy.qos import qos_profile_sensor_data
-from rclpy.signals import SignalHandlerOptions
+
+import fixture_node
 
 
 def main(argv=None):
@@ -20,11 +19,7 @@ def main(argv=None):
     parser.add_argument('--best-effort', action='store_true')
     args = parser.parse_args(argv)
 
-    stop = []
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda number, frame: stop.append(number))
-    rclpy.init(args=[], signal_handler_options=SignalHandlerOptions.NO)
-    node = rclpy.create_node(args.name)
+    node, stop = fixture_node.start(args.name)
     if args.kind == 'motor':
         from curiosity_msgs.msg import MotorCommand as Msg
     else:
@@ -42,12 +37,7 @@ def main(argv=None):
         publisher.publish(msg)
 
     node.create_timer(1.0 / args.rate, tick)
-    print('ready', flush=True)
-    while not stop:
-        rclpy.spin_once(node, timeout_sec=0.05)
-    node.destroy_node()
-    rclpy.try_shutdown()
-    return 0
+    return fixture_node.serve(node, stop)
 
 
 if __name__ == '__main__':

@@ -167,3 +167,24 @@ def set_message_fields(msg, values, expand_now=True):
             value = elems
         setattr(msg, name, value)
     return msg
+
+
+def message_from_yaml(msg_class, text):
+    """
+    Return (message, None) filled from a YAML mapping, or (None, error) as ros2 words it.
+
+    The errors name what was wrong: YAML that does not parse (on one line), a value that is not
+    a mapping, a field the type does not have or a value that does not fit it.
+    """
+    try:
+        values = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        return None, f"The passed value is not valid YAML: {' '.join(str(exc).split())}"
+    if values is None:
+        values = {}
+    if not isinstance(values, dict):
+        return None, 'The passed value needs to be a dictionary in YAML format'
+    try:
+        return set_message_fields(msg_class(), values), None
+    except (TypeError, ValueError, AttributeError, AssertionError) as exc:
+        return None, f'Failed to populate field: {exc}'

@@ -21,7 +21,6 @@ from rclpy.action import get_action_names_and_types
 from rclpy.action.graph import get_action_client_names_and_types_by_node
 from rclpy.action.graph import get_action_server_names_and_types_by_node
 from rclpy.node import NodeNameNonExistentError
-import yaml
 
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
@@ -156,21 +155,6 @@ def _info(args):
 
 # --- send_goal -------------------------------------------------------------------------------
 
-def _goal(args, action_class):
-    try:
-        values = yaml.safe_load(args.goal)
-    except yaml.YAMLError as exc:
-        return None, f"The passed value is not valid YAML: {' '.join(str(exc).split())}"
-    if values is None:
-        values = {}
-    if not isinstance(values, dict):
-        return None, 'The passed value needs to be a dictionary in YAML format'
-    try:
-        return msgutil.set_message_fields(action_class.Goal(), values), None
-    except (TypeError, ValueError, AttributeError, AssertionError) as exc:
-        return None, f'Failed to populate field: {exc}'
-
-
 def _spin_until(node, future, interrupted=(), timeout=None):
     """Spin the node here until the future is done; False on a signal or after the timeout."""
     end = None if timeout is None else time.monotonic() + timeout
@@ -268,7 +252,7 @@ def _send_goal(args):
         return 'The passed action type is invalid'
     if not all(hasattr(action_class, part) for part in ('Goal', 'Result', 'Feedback')):
         return 'The passed action type is invalid'
-    goal, problem = _goal(args, action_class)
+    goal, problem = msgutil.message_from_yaml(action_class.Goal, args.goal)
     if problem:
         return problem
 

@@ -11,7 +11,6 @@ Output as Jazzy's ros2service prints it: the request and the response as Python 
 import time
 
 from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
-import yaml
 
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
@@ -127,21 +126,6 @@ def _find(args):
     return 0
 
 
-def _request(args, service_class):
-    try:
-        values = yaml.safe_load(args.values)
-    except yaml.YAMLError as exc:
-        return None, f'The passed value is not valid YAML: {exc}'
-    if values is None:
-        values = {}
-    if not isinstance(values, dict):
-        return None, 'The passed value needs to be a dictionary in YAML format'
-    try:
-        return msgutil.set_message_fields(service_class.Request(), values), None
-    except (TypeError, ValueError, AttributeError, AssertionError) as exc:
-        return None, f'Failed to populate field: {exc}'
-
-
 def _wait(node, future, timeout):
     end = time.monotonic() + timeout
     while not future.done() and time.monotonic() < end:
@@ -158,7 +142,7 @@ def _call(args):
         return 'The passed service type is invalid'
     if not hasattr(service_class, 'Request'):
         return 'The passed service type is invalid'
-    request, problem = _request(args, service_class)
+    request, problem = msgutil.message_from_yaml(service_class.Request, args.values)
     if problem:
         return problem
     with graph.cli_node() as node:

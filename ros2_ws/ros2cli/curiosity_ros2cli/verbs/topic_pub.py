@@ -46,18 +46,8 @@ def _build_message(args):
         msg_class = msgutil.get_interface_class(args.message_type)
     except ValueError as exc:
         return None, str(exc)
-    try:
-        values = yaml.safe_load(args.values)
-    except yaml.YAMLError as exc:
-        return None, f'The passed value is not valid YAML: {exc}'
-    if values is None:
-        values = {}
-    if not isinstance(values, dict):
-        return None, 'The passed value needs to be a dictionary in YAML format'
-    try:
-        return msg_class, msgutil.set_message_fields(msg_class(), values)
-    except (TypeError, ValueError, AttributeError, AssertionError) as exc:
-        return None, f'Failed to populate field: {exc}'
+    msg, problem = msgutil.message_from_yaml(msg_class, args.values)
+    return (msg_class, msg) if problem is None else (None, problem)
 
 
 def _wait_for_subscriptions(publisher, wanted, max_wait):
