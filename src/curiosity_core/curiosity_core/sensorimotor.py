@@ -112,8 +112,10 @@ class LWLRModel:
         u, s, vt, info = dgesdd(weighted_design, full_matrices=0)
         if info != 0:
             u, s, vt = np.linalg.svd(weighted_design, full_matrices=False)
-        cutoff = _EPS * max(weighted_design.shape) * (s[0] if len(s) else 0)
-        inverse = 1.0 / np.maximum(s, cutoff)     # s[0] > 0: the weights (column 0) sum to 1
+        if not len(s) or s[0] == 0.0:                # an all-zero design: β = 0
+            return np.zeros(weighted_design.shape[0])
+        cutoff = _EPS * max(weighted_design.shape) * s[0]
+        inverse = 1.0 / np.maximum(s, cutoff)
         inverse[s <= cutoff] = 0.0
         return u @ (inverse * (vt @ query))
 
