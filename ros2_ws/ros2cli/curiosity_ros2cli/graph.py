@@ -104,6 +104,26 @@ def wait_for_graph(node, timeout=DEFAULT_SPIN_TIME, ready=None, snapshot=None,
         time.sleep(0.03)
 
 
+def wait_for_entries(node, timeout, entries, ready=None):
+    """wait_for_graph watching entries(node) (the services or actions) and the node names."""
+    wait_for_graph(node, timeout, ready=ready,
+                   snapshot=lambda: (entries(node), sorted(node.get_node_names_and_namespaces())))
+
+
+def types_of(entries, name):
+    """Return the types of name among (name, types) entries, None when it is not there."""
+    return next((types for entry, types in entries if entry == name), None)
+
+
+def print_names_and_types(entries, show_types=False, count=False):
+    """Print a `list` verb's output: the count, or each name, with [types] if asked."""
+    if count:
+        print(len(entries))
+        return
+    for name, types in entries:
+        print(f"{name} [{', '.join(types)}]" if show_types else name)
+
+
 def topic_types(node, topic):
     """Types the graph knows for a topic (empty when the topic is unknown)."""
     for name, types in node.get_topic_names_and_types():

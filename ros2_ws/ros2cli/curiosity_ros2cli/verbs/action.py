@@ -24,6 +24,7 @@ from rclpy.node import NodeNameNonExistentError
 
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
+from curiosity_ros2cli.verbs.node import full_name
 
 INTERRUPTED_RC = 128 + signal.SIGINT
 STATUS_NAMES = {getattr(GoalStatus, f'STATUS_{name}'): name for name in (
@@ -80,44 +81,25 @@ def _actions(node):
     return sorted((name, list(types)) for name, types in get_action_names_and_types(node))
 
 
-def _snapshot(node):
-    return (_actions(node), sorted(node.get_node_names_and_namespaces()))
-
-
-def _discover(node, spin_time, ready=None):
-    graph.wait_for_graph(node, spin_time, ready=ready, snapshot=lambda: _snapshot(node))
-
-
-def _types_of(node, name):
-    return next((types for action, types in _actions(node) if action == name), None)
-
-
 def _list(args):
     with graph.cli_node() as node:
-        _discover(node, args.spin_time)
+        graph.wait_for_entries(node, args.spin_time, _actions)
         actions = _actions(node)
-    if args.count_actions:
-        print(len(actions))
-        return 0
-    for name, types in actions:
-        print(f"{name} [{', '.join(types)}]" if args.show_types else name)
+    graph.print_names_and_types(actions, args.show_types, args.count_actions)
     return 0
 
 
 def _type(args):
     with graph.cli_node() as node:
         name = graph.expand(node, args.action_name)
-        _discover(node, args.spin_time, ready=lambda: _types_of(node, name) is not None)
-        types = _types_of(node, name)
+        graph.wait_for_entries(node, args.spin_time, _actions,
+                               ready=lambda: graph.types_of(_actions(node), name))
+        types = graph.types_of(_actions(node), name)
     if types is None:
         return f'Unknown action: {name}'
     for action_type in types:
         print(action_type)
     return 0
-
-
-def _full_name(node_name, namespace):
-    return f"{namespace.rstrip('/')}/{node_name}"
 
 
 def _clients_and_servers(node, name):
@@ -132,15 +114,15 @@ def _clients_and_servers(node, name):
                 continue
             for action, types in entries:
                 if action == name:
-                    found.append((_full_name(node_name, namespace), list(types)))
+                    found.append((full_name(node_name, namespace), list(types)))
     return clients, servers
 
 
 def _info(args):
     with graph.cli_node() as node:
         name = graph.expand(node, args.action_name)
-        _discover(node, args.spin_time,
-                  ready=lambda: any(_clients_and_servers(node, name)))
+        graph.wait_for_entries(node, args.spin_time, _actions,
+                               ready=lambda: any(_clients_and_servers(node, name)))
         clients, servers = _clients_and_servers(node, name)
     print(f'Action: {name}')
     for title, entries in (('Action clients', clients), ('Action servers', servers)):

@@ -69,35 +69,20 @@ def _services(node, include_hidden):
                   if include_hidden or not topic_or_service_is_hidden(name))
 
 
-def _snapshot(node):
-    return (_services(node, True), sorted(node.get_node_names_and_namespaces()))
-
-
-def _discover(node, spin_time, ready=None):
-    graph.wait_for_graph(node, spin_time, ready=ready, snapshot=lambda: _snapshot(node))
-
-
 def _list(args):
     with graph.cli_node() as node:
-        _discover(node, args.spin_time)
+        graph.wait_for_entries(node, args.spin_time, lambda n: _services(n, True))
         services = _services(node, args.include_hidden_services)
-    if args.count_services:
-        print(len(services))
-        return 0
-    for name, types in services:
-        print(f"{name} [{', '.join(types)}]" if args.show_types else name)
+    graph.print_names_and_types(services, args.show_types, args.count_services)
     return 0
-
-
-def _types_of(node, name):
-    return next((types for service, types in _services(node, True) if service == name), None)
 
 
 def _type(args):
     with graph.cli_node() as node:
         name = graph.expand(node, args.service_name)
-        _discover(node, args.spin_time, ready=lambda: _types_of(node, name) is not None)
-        types = _types_of(node, name)
+        graph.wait_for_entries(node, args.spin_time, lambda n: _services(n, True),
+                               ready=lambda: graph.types_of(_services(node, True), name))
+        types = graph.types_of(_services(node, True), name)
     if types is None:
         return f'Unknown service: {name}'
     for service_type in types:
@@ -115,7 +100,7 @@ def _normalised(service_type):
 def _find(args):
     wanted = _normalised(args.service_type)
     with graph.cli_node() as node:
-        _discover(node, args.spin_time)
+        graph.wait_for_entries(node, args.spin_time, lambda n: _services(n, True))
         names = [name for name, types in _services(node, args.include_hidden_services)
                  if wanted in types]
     if args.count_services:
