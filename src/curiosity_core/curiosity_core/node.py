@@ -23,6 +23,7 @@ completes, so callbacks (the pose, action and service responses) are never block
 """
 
 import gc
+import signal
 import sys
 import threading
 import time
@@ -42,8 +43,9 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 import rclpy
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import Image
 
 MODES = ('live', 'replay')
@@ -469,13 +471,22 @@ class CuriosityNode(Node):
 
 
 def main(args=None):
-    """Run the node until Ctrl-C."""
-    rclpy.init(args=args)
+    """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
+    # The signals only set a flag that the loop polls: rclpy's own handler raises
+    # KeyboardInterrupt wherever the main thread is, and inside a take it becomes a
+    # RuntimeError and exit code 1 (seen in CI; ros/joint_state_publisher#117).
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    asked_to_stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: asked_to_stop.set())
     node = None
     try:
         node = CuriosityNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while rclpy.ok() and not asked_to_stop.is_set():
+            executor.spin_once(timeout_sec=0.1)
+    except ExternalShutdownException:
         pass
     except ValueError as error:
         print(f'curiosity: {error}', file=sys.stderr)
@@ -485,7 +496,7 @@ def main(args=None):
             node.stop()
             summary = node.summary()
             node.destroy_node()
-            # After Ctrl-C the context is gone: log through the plain logger, not rosout.
+            # The node is destroyed: log through the plain logger, not its rosout publisher.
             rclpy.logging.get_logger('curiosity').info(f'curiosity shutting down ({summary})')
         rclpy.try_shutdown()
     return 0

@@ -17,7 +17,9 @@ Crash safety comes from curiosity_core.bag_writer (every message flushed, files 
 """
 
 import pathlib
+import signal
 import sys
+import threading
 import time
 
 from curiosity_core.bag_layout import (bag_topics, curiosity_typestore, TOPICS, TREE_TOPIC,
@@ -28,12 +30,13 @@ from curiosity_core.run_metadata import (check_run_id, encode_run_info, git_revi
 from curiosity_msgs.msg import GroundTruth, InterestTree, Observation, Turn
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 import rclpy
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import parameter_value_to_python
 from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
+from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import Image
 from std_msgs.msg import String
 
@@ -258,14 +261,23 @@ class RecorderNode(Node):
 
 
 def main(args=None):
-    """Run the node until Ctrl-C."""
-    rclpy.init(args=args)
+    """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
+    # The signals only set a flag that the loop polls: rclpy's own handler raises
+    # KeyboardInterrupt wherever the main thread is, and inside a take it becomes a
+    # RuntimeError and exit code 1 (seen in CI; ros/joint_state_publisher#117).
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    asked_to_stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: asked_to_stop.set())
     node = None
     summary = ''
     try:
         node = RecorderNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while rclpy.ok() and not asked_to_stop.is_set():
+            executor.spin_once(timeout_sec=0.1)
+    except ExternalShutdownException:
         pass
     except ValueError as error:
         print(f'recorder: {error}', file=sys.stderr)
@@ -274,7 +286,7 @@ def main(args=None):
         if node is not None:
             summary = node.finish()
             node.destroy_node()
-            # After Ctrl-C the context is gone: log through the plain logger, not rosout.
+            # The node is destroyed: log through the plain logger, not its rosout publisher.
             rclpy.logging.get_logger('recorder').info(f'recorder shutting down after {summary}')
         rclpy.try_shutdown()
     return 0

@@ -16,7 +16,9 @@ them to ROS. Bad input gets success false and a message naming the fault; nothin
 
 import json
 import pathlib
+import signal
 import sys
+import threading
 
 from curiosity_msgs.msg import GroundTruth, InterestTree, Turn
 from curiosity_msgs.srv import Classify, LabelCategory
@@ -24,9 +26,10 @@ from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescr
                                 SetParametersResult)
 import rclpy
 from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
@@ -248,13 +251,22 @@ class WacNode(Node):
 
 
 def main(args=None):
-    """Run the node until Ctrl-C."""
-    rclpy.init(args=args)
+    """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
+    # The signals only set a flag that the loop polls: rclpy's own handler raises
+    # KeyboardInterrupt wherever the main thread is, and inside a take it becomes a
+    # RuntimeError and exit code 1 (seen in CI; ros/joint_state_publisher#117).
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    asked_to_stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: asked_to_stop.set())
     node = None
     try:
         node = WacNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while rclpy.ok() and not asked_to_stop.is_set():
+            executor.spin_once(timeout_sec=0.1)
+    except ExternalShutdownException:
         pass
     except (ValueError, ParameterException) as error:
         print(f'wac: {error}', file=sys.stderr)
@@ -264,7 +276,7 @@ def main(args=None):
         if node is not None:
             summary = f' ({node.summary()})'
             node.destroy_node()
-        # After Ctrl-C the context is gone: log through the plain logger, not rosout.
+        # The node is destroyed: log through the plain logger, not its rosout publisher.
         rclpy.logging.get_logger('wac').info(f'wac shutting down{summary}')
         rclpy.try_shutdown()
     return 0
