@@ -8,7 +8,9 @@ Our agent: sensory dimension 2 (best interest split, Euclidean competence: Expla
 configuration, for the side-by-side) and 384 and 1280 (the paper's experiment 2: cosine
 competence, variance-of-cosine split), at 300, 3,000 and 30,000 turns. Each case runs in a
 subprocess of its own, so its memory figure (peak RSS growth over the process before the agent
-existed) is its own. Only the agent's calls are timed (propose + observe), not the toy world.
+existed) is its own. Only the agent's calls are timed (propose + observe), not the toy world,
+and not the first load of the compiled (numba) kernels, which agent.warm_up pays and
+jit_warmup_s reports (about 0.2 s from numba's cache, a few seconds the first time ever).
 
 Explauto 1.4.0 (Agent + InterestTree 'best_interest_diff' + LWLR, the same 2-D world and
 parameters) runs in the interpreter given by --explauto-python (a throw-away venv: never the
@@ -66,7 +68,7 @@ def _rss_bytes():
 def run_ours(dim, turns, seed):
     """Run our agent for turns turns; return timing and memory figures."""
     sys.path.insert(0, str(ROOT / 'src' / 'curiosity_core'))
-    from curiosity_core.agent import CuriosityAgent
+    from curiosity_core.agent import CuriosityAgent, warm_up
     from curiosity_core.config import AgentConfig
     if dim == 2:
         config = AgentConfig(competence='euclidean_exp', split_rule='best_interest',
@@ -74,6 +76,9 @@ def run_ours(dim, turns, seed):
     else:
         config = AgentConfig(competence='cosine', split_rule='variance_cosine',
                              sensory_dim=dim, **PARAMS)
+    # The compiled kernels load (or, the first time ever, compile) on first call: once per
+    # process, before the timed turns, and reported apart.
+    warmup_s = warm_up()
     world = World(dim, seed)
     rss_before = _rss_bytes()
     agent = CuriosityAgent(config, seed)
@@ -96,7 +101,8 @@ def run_ours(dim, turns, seed):
             'peak_rss_growth_mb': max(peak - rss_before, 0) / 2**20,
             'array_mb': arrays / 2**20,
             'leaves': len(agent.tree.leaves), 'max_depth_reached': max(
-                n.depth for n in agent.tree.nodes)}
+                n.depth for n in agent.tree.nodes),
+            'jit_warmup_s': warmup_s}
 
 
 def explauto_shims():

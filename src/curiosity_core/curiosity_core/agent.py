@@ -22,10 +22,12 @@ neither model changes.
 
 from dataclasses import dataclass
 import math
+import time
 
 import numpy as np
 
 from curiosity_core.competence import make_competence
+from curiosity_core.config import AgentConfig
 from curiosity_core.interest_tree import InterestTree
 from curiosity_core.sampling import sample_goal
 from curiosity_core.sensorimotor import LWLRModel
@@ -177,3 +179,21 @@ class CuriosityAgent:
     def regions(self):
         """Return the interest tree as Region.msg-shaped dicts."""
         return self.tree.regions()
+
+
+def warm_up():
+    """
+    Run a throw-away agent through splits, so every compiled kernel is loaded; return seconds.
+
+    numba loads a kernel on its first call: ~0.2 s from its cache, a few seconds when it must
+    compile (the first run after an install or a change). Call this before timing or before a
+    run's first turn, so that turn is not the one that waits.
+    """
+    started = time.perf_counter()
+    config = AgentConfig(competence='euclidean_exp', split_rule='best_interest',
+                         max_points_per_region=4, progress_window=2, k=3, sensory_dim=2)
+    agent = CuriosityAgent(config, 0)
+    for _ in range(16):
+        proposal = agent.propose()
+        agent.observe(proposal, proposal.goal / 100.0)
+    return time.perf_counter() - started

@@ -28,6 +28,8 @@ A vector counts as "nothing seen" when every value is within 1e-6 of -1: an LWLR
 from neighbours that all saw nothing reproduces -1 only up to rounding.
 """
 
+import math
+
 import numpy as np
 
 NOTHING_SEEN_VALUE = -1.0
@@ -43,14 +45,14 @@ def nothing_seen(vector):
 
 def competence_dist(target, reached, dist_min=0.0, dist_max=1.0):
     """Return Explauto's competence_dist: -clip(||target - reached||, dist_min, dist_max)."""
-    difference = np.asarray(target, np.float64) - np.asarray(reached, np.float64)
-    distance = float(np.sqrt(difference @ difference))
+    difference = np.subtract(target, reached, dtype=np.float64)
+    distance = math.sqrt(difference @ difference)
     return -min(max(distance, dist_min), dist_max)
 
 
 def competence_exp(target, reached, dist_min=0.0, dist_max=1.0, power=1.0):
     """Return Explauto's competence_exp: exp(power * competence_dist)."""
-    return float(np.exp(power * competence_dist(target, reached, dist_min, dist_max)))
+    return math.exp(power * competence_dist(target, reached, dist_min, dist_max))
 
 
 def cosine_similarity(a, b):

@@ -3,24 +3,72 @@
 Incremental k-nearest-neighbour search over a growing set of points.
 
 Up to BRUTE_FORCE_MAX points a plain scan is cheaper than a cKDTree query's fixed overhead
-(~12 µs), so there is no tree. The scan reads the points axis by axis from a column copy
-(contiguous per axis): 1,000 and 3,000 2-D points take ~8 and ~16 µs so, 26 and 68 µs row-wise.
-Past BRUTE_FORCE_MAX, a scipy cKDTree indexes the older points and a scanned buffer holds the
-recent ones; the tree is rebuilt over everything when the buffer holds as many points as the
-tree (a doubling schedule), but at most BUFFER_PER_ROOT · √N points, so a query costs one tree
-query plus O(√N) distances and the rebuilds cost O(√N log N) per turn amortised — never an O(N)
+(~12 µs), so there is no tree. The scan is one compiled pass (numba) over the points, kept axis
+by axis (contiguous per axis), holding the k best in a sorted insertion list: ~2 µs for 300
+2-D points (numpy's vectorised scan took ~8 µs, nearly all per-call overhead), ~12 µs for
+4,096, as much as the tree query.
+Past BRUTE_FORCE_MAX, a scipy cKDTree indexes the older points and the scan covers the recent
+ones; the tree is rebuilt over everything when the buffer holds as many points as the tree (a
+doubling schedule), but at most BUFFER_PER_ROOT · √N points, so a query costs one tree query
+plus O(√N) distances and the rebuilds cost O(√N log N) per turn amortised — never an O(N)
 rebuild every turn. (Explauto rebuilds a cKDTree over all points every 200 points.)
 
-Results equal a brute-force search over all points: sorted by distance, ties by index.
+Results equal a brute-force search over all points: sorted by distance, ties by index (but an
+exact tie among the older points that the cKDTree holds is broken by the tree, the same way on
+every run; continuous goals do not tie).
 """
 
+import numba
 import numpy as np
 from scipy.spatial import cKDTree
 
 from curiosity_core.growing_array import GrowingArray
 
-BRUTE_FORCE_MAX = 2048
+BRUTE_FORCE_MAX = 4096
 BUFFER_PER_ROOT = 4
+_NONE = (np.empty(0), np.empty(0, np.int64))
+
+
+@numba.njit(cache=True, nogil=True)
+def scan_nearest(columns, start, stop, x, k, known_d, known_i):
+    """
+    Return (distances, indices) of the k nearest among points [start, stop) and known ones.
+
+    columns[:, j] is point j; known_d / known_i are candidates found elsewhere (the cKDTree's
+    answer for the older points; empty arrays for none). Nearest first, ties by index.
+    """
+    size = min(k, stop - start + len(known_d))
+    best = np.full(size, np.inf)
+    indices = np.full(size, -1, np.int64)
+    for j in range(start, stop):
+        squared = 0.0
+        for axis in range(columns.shape[0]):
+            difference = columns[axis, j] - x[axis]
+            squared += difference * difference
+        # Strictly nearer than the last kept: in index order, an equal distance keeps the
+        # earlier point.
+        if squared < best[size - 1]:
+            _insert(best, indices, squared, j)
+    np.sqrt(best, best)
+    for c in range(len(known_d)):
+        _insert(best, indices, known_d[c], known_i[c])
+    return best, indices
+
+
+@numba.njit(cache=True, nogil=True, inline='always')
+def _insert(best, indices, value, index):
+    """Insert (value, index) into the lists sorted by (value, index), dropping the last."""
+    last = len(best) - 1
+    if value > best[last] or (value == best[last] and index > indices[last] >= 0):
+        return
+    slot = last
+    while slot > 0 and (best[slot - 1] > value
+                        or (best[slot - 1] == value and indices[slot - 1] > index)):
+        best[slot] = best[slot - 1]
+        indices[slot] = indices[slot - 1]
+        slot -= 1
+    best[slot] = value
+    indices[slot] = index
 
 
 class IncrementalNeighbours:
@@ -54,6 +102,11 @@ class IncrementalNeighbours:
             self.rebuilds += 1
         return index
 
+    @property
+    def columns(self):
+        """Return the points axis by axis: columns[:, j] is point j (spare capacity beyond)."""
+        return self._columns
+
     def buffer_limit(self):
         """Return the buffer size that triggers the next rebuild."""
         if not self._indexed:
@@ -67,31 +120,8 @@ class IncrementalNeighbours:
         k = min(k, size)
         if k == 0:
             return np.empty(0), np.empty(0, np.int64)
-        columns = self._columns[:, self._indexed:size]
-        squared = np.zeros(size - self._indexed)
-        for axis, value in enumerate(x.tolist()):
-            difference = columns[axis] - value
-            difference *= difference
-            squared += difference
-        if not self._indexed:
-            # No tree yet. A few points: one stable sort orders by distance and, among
-            # equals, by index; more: partition out the k nearest, then sort those.
-            if size <= 64:
-                near = np.argsort(squared, kind='stable')[:k]
-            else:
-                near = squared.argpartition(k - 1)[:k]
-                near = near[np.lexsort((near, squared[near]))]
-            return np.sqrt(squared[near]), near
-        if len(squared) > k:
-            near = squared.argpartition(k - 1)[:k]
-            squared = squared[near]
-        else:
-            near = np.arange(len(squared))
-        tree_k = min(k, self._indexed)
-        tree_d, tree_i = self._tree.query(x, k=tree_k)
-        if tree_k == 1:                  # cKDTree returns scalars for k=1
-            tree_d, tree_i = np.atleast_1d(tree_d), np.atleast_1d(tree_i)
-        d = np.concatenate((tree_d, np.sqrt(squared)))
-        i = np.concatenate((tree_i, near + self._indexed))
-        order = np.lexsort((i, d))[:k]
-        return d[order], i[order]
+        known_d, known_i = _NONE
+        if self._indexed:
+            known_d, known_i = self._tree.query(x, k=min(k, self._indexed))
+            known_d, known_i = np.atleast_1d(known_d), np.atleast_1d(known_i)
+        return scan_nearest(self._columns, self._indexed, size, x, k, known_d, known_i)

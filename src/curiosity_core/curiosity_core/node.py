@@ -28,7 +28,7 @@ import sys
 import threading
 import time
 
-from curiosity_core.agent import InvalidObservation
+from curiosity_core.agent import InvalidObservation, warm_up
 from curiosity_core.competence import COMPETENCES
 from curiosity_core.config import AgentConfig
 from curiosity_core.presets import PRESET_NAMES, preset_config
@@ -94,6 +94,10 @@ class CuriosityNode(Node):
         self._seen_bridge = False
         self._pose_subscription = self.create_subscription(
             RobotPose, '/cozmo/pose', self._on_pose, 10)
+        seconds = warm_up()
+        if seconds > 1.0:
+            self.get_logger().info(f"compiled the core's kernels in {seconds:.1f} s (numba; "
+                                   'cached for the next runs)')
         if self.mode == 'live':
             self._start_live()
         else:

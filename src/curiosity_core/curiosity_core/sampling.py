@@ -23,9 +23,9 @@ SAMPLING_MODES = ('greedy', 'random', 'epsilon_greedy')
 def greedy_leaf(tree):
     """Return the leaf reached by following max_leaf_progress from the root."""
     node = tree.root
-    while not node.is_leaf:
-        upper, lower = node.upper.max_leaf_progress, node.lower.max_leaf_progress
-        node = node.upper if upper >= lower else node.lower
+    while node.lower is not None:                # not node.is_leaf, without a call per level
+        upper, lower = node.upper, node.lower
+        node = upper if upper.max_leaf_progress >= lower.max_leaf_progress else lower
     return node
 
 

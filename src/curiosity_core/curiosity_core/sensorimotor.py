@@ -12,10 +12,12 @@ For a query x with neighbours x_i (i = 1..k) and their sensory vectors y_i:
     β   = argmin_β || W (X β - Y) ||²,  X rows [1, x_i], W = diag(w)
     ŷ   = [1, x] β
 
-Explauto computes β = pinv(XᵀW²X) XᵀW² Y; we take the same (minimum-norm) least-squares
-solution from the SVD of the small k x (dims + 1) matrix W X, without squaring its condition
-number, and apply it to the query directly (LWLRModel.hat_weights): O(k·D) per prediction.
-σ is in motor units (degrees and millimetres mixed, as Explauto's raw
+As Explauto, β = pinv(XᵀW²X) XᵀW² Y (pinv's default cut-off, so rank-deficient
+neighbourhoods get Explauto's answer); the prediction is applied to the query directly,
+ŷ = [1, x] β = Σ_i h_i y_i with h_i = w_i² [1, x] pinv(XᵀW²X) [1, x_i]: O(k·D) for a
+D-dimensional sensory space, no k x D solve. One compiled function (numba) does it: a turn's
+prediction was ~20 numpy calls on 10 x 3 arrays, whose per-call overhead was nearly all its
+cost. σ is in motor units (degrees and millimetres mixed, as Explauto's raw
 distances are): Explauto's LWLR default σ = 0.1 would make every weight underflow here.
 
 Bootstrap (Explauto's): while fewer than k points are known, a prediction is drawn uniformly in
@@ -23,13 +25,95 @@ the sensory bounds. Predictions are returned as float32, the type Turn.msg recor
 rebuilt from a bag learns from exactly the values the live one did.
 """
 
+import numba
 import numpy as np
-from scipy.linalg.lapack import dgesdd
 
 from curiosity_core.growing_array import GrowingArray
 from curiosity_core.neighbours import IncrementalNeighbours
 
-_EPS = float(np.finfo(np.float64).eps)
+
+@numba.njit(cache=True, nogil=True)
+def lwlr_weights(distances, sigma, motor_dims):
+    """Return Explauto's normalised Gaussian weights of the neighbour distances."""
+    w = np.exp(distances * distances / (-2.0 * sigma * sigma))
+    total = w.sum()
+    if total == 0.0:                       # all underflow: uniform, as Explauto
+        return np.full(len(distances), 1.0 / len(distances))
+    w /= total
+    for i in range(len(w)):
+        if w[i] * total <= total * 1e-10 / motor_dims:
+            w[i] = 0.0
+    return w
+
+
+@numba.njit(cache=True, nogil=True)
+def solve_normal(normal, query):
+    """
+    Return pinv(normal) @ query for the symmetric positive semi-definite normal matrix.
+
+    A Cholesky solve when no column is nearly a combination of the ones before it (its pivot
+    keeps more than 1e-10 of its diagonal): there pinv and the inverse agree to rounding, and
+    Cholesky costs a tenth of pinv's SVD. Otherwise pinv itself, Explauto's answer.
+    """
+    n = len(query)
+    lower = np.zeros((n, n))
+    for j in range(n):
+        pivot = normal[j, j]
+        for c in range(j):
+            pivot -= lower[j, c] * lower[j, c]
+        if not pivot > 1e-10 * normal[j, j]:
+            return np.linalg.pinv(normal) @ query
+        lower[j, j] = np.sqrt(pivot)
+        for i in range(j + 1, n):
+            value = normal[i, j]
+            for c in range(j):
+                value -= lower[i, c] * lower[j, c]
+            lower[i, j] = value / lower[j, j]
+    z = query.copy()
+    for i in range(n):                                 # L y = q
+        for c in range(i):
+            z[i] -= lower[i, c] * z[c]
+        z[i] /= lower[i, i]
+    for i in range(n - 1, -1, -1):                     # Lᵀ z = y
+        for c in range(i + 1, n):
+            z[i] -= lower[c, i] * z[c]
+        z[i] /= lower[i, i]
+    return z
+
+
+@numba.njit(cache=True, nogil=True)
+def lwlr_predict(columns, sensory, indices, distances, x, sigma):
+    """
+    Return the LWLR prediction at x from the neighbours `indices` at `distances`.
+
+    columns[:, j] is motor point j, sensory[j] its sensory vector.
+    """
+    dims = columns.shape[0]
+    w = lwlr_weights(distances, sigma, dims)
+    normal = np.zeros((dims + 1, dims + 1))            # XᵀW²X, X rows [1, x_i]
+    row = np.empty(dims + 1)
+    row[0] = 1.0
+    for i in range(len(indices)):
+        for axis in range(dims):
+            row[axis + 1] = columns[axis, indices[i]]
+        w2 = w[i] * w[i]
+        for a in range(dims + 1):
+            for b in range(dims + 1):
+                normal[a, b] += w2 * row[a] * row[b]
+    query = np.empty(dims + 1)
+    query[0] = 1.0
+    query[1:] = x
+    z = solve_normal(normal, query)
+    out = np.zeros(sensory.shape[1])
+    for i in range(len(indices)):
+        h = z[0]
+        for axis in range(dims):
+            h += z[axis + 1] * columns[axis, indices[i]]
+        h *= w[i] * w[i]
+        if h != 0.0:
+            for c in range(len(out)):       # in float64, as float64 @ float32 does
+                out[c] += h * sensory[indices[i], c]
+    return out
 
 
 class LWLRModel:
@@ -43,9 +127,6 @@ class LWLRModel:
         self.sensory_bounds = (float(sensory_bounds[0]), float(sensory_bounds[1]))
         self.sensory_dim = sensory_dim
         self.neighbours = IncrementalNeighbours(motor_dims)
-        # The rows [1, m] of the regression's design matrix, kept beside the points so a
-        # prediction gathers them instead of building them (a turn's cost is per-call overhead).
-        self._design = GrowingArray(motor_dims + 1)
         self._sensory = None if sensory_dim is None else GrowingArray(sensory_dim, np.float32)
 
     def __len__(self):
@@ -73,12 +154,7 @@ class LWLRModel:
         s = np.asarray(s, np.float32)
         self.set_sensory_dim(len(s))
         self._sensory.append(s)
-        m = np.asarray(m, np.float64)
-        self.neighbours.add(m)
-        row = np.empty(self.motor_dims + 1)
-        row[0] = 1.0
-        row[1:] = m
-        self._design.append(row)
+        self.neighbours.add(np.asarray(m, np.float64))
 
     def predict(self, m, rng):
         """Return the predicted sensory vector for motor command m (float32)."""
@@ -87,49 +163,12 @@ class LWLRModel:
         if self.bootstrapping:
             low, high = self.sensory_bounds
             return (low + (high - low) * rng.random(self.sensory_dim)).astype(np.float32)
+        m = np.asarray(m, np.float64)
         distances, indices = self.neighbours.query(m, self.k)
-        weights = self.weights(distances, self.sigma, self.motor_dims)
-        design = self._design.values[indices]          # a copy: fancy indexing
-        design *= weights[:, None]
-        query = np.empty(self.motor_dims + 1)
-        query[0] = 1.0
-        query[1:] = m
-        hat = self.hat_weights(design, query)
-        # ŷ = q β with β the minimum-norm solution of (W X) β = W Y, so ŷ = (h ∘ w)ᵀ Y:
-        # O(k·D) for a D-dimensional sensory space, no k x D least-squares solve.
-        return ((hat * weights) @ self._sensory.values[indices]).astype(np.float32)
-
-    @staticmethod
-    def hat_weights(weighted_design, query):
-        """
-        Return h with q β = hᵀ (W Y) for the minimum-norm least-squares β of (W X) β = W Y.
-
-        From the SVD W X = U S Vᵀ: β = V S⁺ Uᵀ W Y, so h = U S⁺ Vᵀ q; singular values below
-        lstsq's default cut-off (machine eps · max(shape) · s_max) count as 0, as in np.linalg
-        lstsq and pinv, so rank-deficient neighbourhoods get the same answer as Explauto's pinv.
-        """
-        # LAPACK's dgesdd straight from scipy: np.linalg.svd's overhead is ~4x for a 10 x 3.
-        u, s, vt, info = dgesdd(weighted_design, full_matrices=0)
-        if info != 0:
-            u, s, vt = np.linalg.svd(weighted_design, full_matrices=False)
-        if not len(s) or s[0] == 0.0:                # an all-zero design: β = 0
-            return np.zeros(weighted_design.shape[0])
-        cutoff = _EPS * max(weighted_design.shape) * s[0]
-        inverse = 1.0 / np.maximum(s, cutoff)
-        inverse[s <= cutoff] = 0.0
-        return u @ (inverse * (vt @ query))
+        return lwlr_predict(self.neighbours.columns, self._sensory.values, indices, distances,
+                            m, self.sigma).astype(np.float32)
 
     @staticmethod
     def weights(distances, sigma, motor_dims):
         """Return Explauto's normalised Gaussian weights of the neighbour distances."""
-        w = distances * distances
-        w /= -2.0 * sigma * sigma                 # = -(d²) / (2σ²), bit for bit
-        np.exp(w, out=w)
-        total = w.sum()
-        if total == 0.0:
-            return np.full(len(distances), 1.0 / len(distances))
-        w /= total
-        small = w * total <= total * 1e-10 / motor_dims
-        if small.any():
-            w[small] = 0.0
-        return w
+        return lwlr_weights(np.asarray(distances, np.float64), float(sigma), motor_dims)

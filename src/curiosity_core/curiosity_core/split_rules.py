@@ -11,9 +11,9 @@ later — with midpoint candidates and continuous goals this never happens).
 
 - best_interest: Explauto's 'best_interest_diff' (Baranes & Oudeyer 2013). Candidates are the
   midpoints of consecutive sorted values; the winner maximises |L| * |G| * |P(L) - P(G)|, with P
-  the learning progress of a side (progress.learning_progress; sides_progress computes it for
-  every candidate at once). Explauto draws random candidates instead when a region holds more
-  than max_points_per_region points; its tree never reaches that branch (a leaf splits when it
+  the learning progress of a side (progress.learning_progress; side_progress, compiled, here).
+  Explauto draws random candidates instead when a region holds more than
+  max_points_per_region points; its tree never reaches that branch (a leaf splits when it
   holds exactly the limit), so it is left out.
 - variance_cosine: the paper's rule (experiments 2 and 3). Same candidates; for each side the
   population variance of the pairwise cosine similarities of its sensory vectors (100 when the
@@ -26,6 +26,7 @@ later — with midpoint candidates and continuous goals this never happens).
 Ties go to the first (lowest) candidate, as np.argmax does in Explauto.
 """
 
+import numba
 import numpy as np
 
 from curiosity_core.competence import cosine_similarity_matrix
@@ -43,32 +44,69 @@ def midpoint_candidates(values):
 def best_interest(values, competences, vectors, low, high, window):
     """Return Explauto's best_interest_diff split value."""
     values = np.asarray(values, np.float64)
-    competences = np.asarray(competences, np.float64)
-    candidates = midpoint_candidates(values)
-    lower = values[None, :] < candidates[:, None]          # (candidate, point in time order)
-    n_lower = lower.sum(axis=1)
-    fitness = n_lower * (len(values) - n_lower) * np.abs(
-        sides_progress(lower, competences, window) - sides_progress(~lower, competences, window))
-    return float(candidates[np.argmax(fitness)])
+    if len(values) < 2:
+        raise ValueError(f'best_interest needs at least 2 points to split, got {len(values)}')
+    return best_interest_value(values, np.asarray(competences, np.float64), window)
 
 
+@numba.njit(cache=True, nogil=True)
+def best_interest_value(values, competences, window):
+    """Return the candidate maximising |L| * |G| * |P(L) - P(G)| (the first on a tie)."""
+    # Compiled: a split tries every candidate on every point, O(n²), ~100 µs in numpy for
+    # a region of 30 points at the paper's settings, ~5 µs here.
+    n = len(values)
+    ordered = np.sort(values)
+    lower = np.empty(n, np.bool_)
+    best, best_fitness = 0.0, -1.0
+    for c in range(n - 1):
+        candidate = (ordered[c] + ordered[c + 1]) / 2.0
+        n_lower = 0
+        for j in range(n):
+            lower[j] = values[j] < candidate
+            n_lower += lower[j]
+        fitness = n_lower * (n - n_lower) * abs(side_progress(lower, True, competences, window)
+                                                - side_progress(lower, False, competences,
+                                                                window))
+        if fitness > best_fitness:
+            best, best_fitness = candidate, fitness
+    return best
+
+
+@numba.njit(cache=True, nogil=True)
+def side_progress(members, side, competences, window):
+    """
+    Return progress.learning_progress of the points j with members[j] == side.
+
+    Points in time order, oldest first; the newer half of the side's last `window` points
+    against the older half, summed newest first (equal to learning_progress up to rounding).
+    """
+    count = 0
+    for j in range(len(members)):
+        count += members[j] == side
+    used = min(count, window)
+    if used <= 1:
+        return 0.0
+    half = used // 2
+    newer, older, seen = 0.0, 0.0, 0
+    for j in range(len(members) - 1, -1, -1):
+        if members[j] == side:
+            if seen < used - half:
+                newer += competences[j]
+            else:
+                older += competences[j]
+            seen += 1
+            if seen == used:
+                break
+    return abs(newer / (used - half) - older / half)
+
+
+@numba.njit(cache=True, nogil=True)
 def sides_progress(members, competences, window):
-    """
-    Return progress.learning_progress of each row's side, for all rows at once.
-
-    members: boolean (rows, n), True where a point (time order, oldest first) is on the side.
-    Equal to learning_progress(competences[row], window) for every row up to summation
-    rounding; one pass of array operations instead of two Python calls per candidate.
-    """
-    from_newest = np.cumsum(members[:, ::-1], axis=1)[:, ::-1]     # 1 = the side's newest
-    count = np.minimum(members.sum(axis=1), window)[:, None]        # the window actually used
-    half = count // 2
-    newer = members & (from_newest <= count - half)
-    older = members & (from_newest > count - half) & (from_newest <= count)
-    with np.errstate(divide='ignore', invalid='ignore'):
-        progress = np.abs((newer * competences).sum(axis=1) / (count - half)[:, 0]
-                          - (older * competences).sum(axis=1) / half[:, 0])
-    return np.where(count[:, 0] <= 1, 0.0, progress)
+    """Return side_progress of each row's True points: members is boolean (rows, n)."""
+    out = np.empty(members.shape[0])
+    for row in range(members.shape[0]):
+        out[row] = side_progress(members[row], True, competences, window)
+    return out
 
 
 def pairwise_variance_by_prefix(similarity):

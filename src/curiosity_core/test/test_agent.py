@@ -122,3 +122,14 @@ def test_presets_follow_the_paper():
     assert preset_config('experiment1').split_rule == 'best_interest'
     assert {preset_config(n).split_rule for n in ('experiment2', 'experiment3')} == \
         {'variance_cosine'}
+
+
+def test_warm_up_loads_every_compiled_kernel():
+    from curiosity_core.agent import warm_up
+    from curiosity_core.neighbours import scan_nearest
+    from curiosity_core.sensorimotor import lwlr_predict
+    from curiosity_core.split_rules import best_interest_value
+    assert warm_up() >= 0.0
+    # (solve_normal and side_progress are compiled into their callers.)
+    for kernel in (scan_nearest, lwlr_predict, best_interest_value):
+        assert kernel.signatures, kernel

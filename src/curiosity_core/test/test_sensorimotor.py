@@ -4,7 +4,7 @@ import math
 
 from curiosity_core import neighbours
 from curiosity_core.neighbours import IncrementalNeighbours
-from curiosity_core.sensorimotor import LWLRModel
+from curiosity_core.sensorimotor import LWLRModel, solve_normal
 from hypothesis import given, settings, strategies as st
 import numpy as np
 import pytest
@@ -33,7 +33,7 @@ def test_lwlr_reproduces_an_affine_map_exactly():
 
 
 def test_lwlr_hand_case_against_the_weighted_normal_equations():
-    # Explauto's formulation: beta = pinv(X' W² X) X' W² Y; ours solves lstsq(WX, WY).
+    # Explauto's formulation: beta = pinv(X' W² X) X' W² Y, applied to the query directly.
     rng = np.random.default_rng(5)
     model = LWLRModel(2, k=4, sigma=5.0, sensory_dim=3)
     ms = rng.uniform(-10, 10, size=(12, 2))
@@ -71,20 +71,33 @@ def test_model_refuses_a_second_sensory_dimension():
         model.update((0, 0), np.zeros(4))
 
 
-@settings(max_examples=25, deadline=None)
-@given(st.integers(1, 2500), st.integers(1, 12), st.integers(0, 2**32 - 1))
-def test_incremental_neighbours_equal_brute_force(n, k, seed):
+@settings(max_examples=40, deadline=None)
+@given(st.integers(1, 1500), st.integers(1, 12), st.integers(0, 2**32 - 1),
+       st.sampled_from([neighbours.BRUTE_FORCE_MAX, 64]), st.booleans())
+def test_incremental_neighbours_equal_brute_force(n, k, seed, brute_force_max, on_a_grid):
+    # A small BRUTE_FORCE_MAX puts most points in the cKDTree (tree + scanned buffer merged);
+    # points on an integer grid make equal distances.
     rng = np.random.default_rng(seed)
     points = rng.uniform(-100, 100, size=(n, 2))
-    index = IncrementalNeighbours(2)
-    for p in points:
-        index.add(p)
-    for query in rng.uniform(-120, 120, size=(5, 2)):
+    if on_a_grid:
+        points = np.round(points / 20.0)
+    saved, neighbours.BRUTE_FORCE_MAX = neighbours.BRUTE_FORCE_MAX, brute_force_max
+    try:
+        index = IncrementalNeighbours(2)
+        for p in points:
+            index.add(p)
+    finally:
+        neighbours.BRUTE_FORCE_MAX = saved
+    queries = rng.uniform(-120, 120, size=(5, 2))
+    for query in np.round(queries / 20.0) if on_a_grid else queries:
         d, i = index.query(query, k)
         brute = np.linalg.norm(points - query, axis=1)
         expected = np.lexsort((np.arange(n), brute))[:min(k, n)]
-        assert i.tolist() == expected.tolist()
-        assert d == pytest.approx(brute[expected])
+        assert d == pytest.approx(brute[expected]) and d == pytest.approx(brute[i])
+        assert len(set(i.tolist())) == len(i)
+        if not (on_a_grid and index.rebuilds):
+            # Exact ties among the points in the cKDTree are broken by the tree.
+            assert i.tolist() == expected.tolist()
 
 
 def test_index_is_rebuilt_on_a_doubling_schedule_not_every_turn():
@@ -100,3 +113,18 @@ def test_index_is_rebuilt_on_a_doubling_schedule_not_every_turn():
         / (neighbours.BUFFER_PER_ROOT / 2)
     assert index.rebuilds <= 2 + 1.2 * expected
     assert index.buffer_limit() <= neighbours.BUFFER_PER_ROOT * math.sqrt(n)
+
+
+@pytest.mark.parametrize('seed', range(5))
+def test_the_normal_equations_solve_equals_pinv(seed):
+    rng = np.random.default_rng(seed)
+    x = np.hstack([np.ones((10, 1)), rng.uniform([-180, -80], [180, 80], size=(10, 2))])
+    w2 = rng.random(10) ** 2
+    query = np.array([1.0, *rng.uniform([-180, -80], [180, 80])])
+    full = (x * w2[:, None]).T @ x
+    assert solve_normal(full, query) == pytest.approx(np.linalg.pinv(full) @ query, rel=1e-9)
+    # Every neighbour at one rotation: rank 2, so pinv's minimum-norm answer, not a blow-up.
+    x[:, 1] = 30.0
+    deficient = (x * w2[:, None]).T @ x
+    assert solve_normal(deficient, query) == pytest.approx(np.linalg.pinv(deficient) @ query,
+                                                           rel=1e-6, abs=1e-12)
