@@ -28,6 +28,7 @@ import sys
 import threading
 import time
 
+from curiosity_core.action_client import ActionClient
 from curiosity_core.agent import InvalidObservation, warm_up
 from curiosity_core.competence import COMPETENCES
 from curiosity_core.config import AgentConfig
@@ -41,7 +42,6 @@ from curiosity_msgs.msg import InterestTree, MotorCommand, Observation, Region, 
 from curiosity_msgs.srv import Perceive
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 import rclpy
-from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
