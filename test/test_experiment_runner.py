@@ -2,8 +2,8 @@
 """
 The experiment runner end to end: `ros2 run curiosity_core experiment` starts the five nodes,
 runs a short experiment (presence embedder, for speed), stops every process it started and
-writes the report from the bag; and Ctrl-C in the middle of a run leaves no process running
-and a bag that reads back.
+writes the report from the bag; two runs with one seed record the same turns; and Ctrl-C in the
+middle of a run leaves no process running and a bag that reads back.
 """
 
 import pathlib
@@ -71,6 +71,30 @@ def test_short_run_end_to_end(ros_env, tmp_path):
                            text=True, timeout=60)
     assert again.returncode == 0, again.stderr
     assert (tmp_path / 'again' / 'grid.png').is_file()
+
+
+def test_the_same_seed_gives_the_same_turns_in_separate_runs(ros_env, tmp_path):
+    # Through five processes and DDS: a goal run twice by a lost response (ros2/rclpy#1123)
+    # or any timing-dependent draw would show here as a differing executed motion or frame.
+    from curiosity_core.bag_reader import RunBag
+    turns = []
+    for name in ('first', 'second'):
+        out = tmp_path / name
+        out.mkdir()
+        runner = _runner(ros_env, out, 40)
+        try:
+            output, _ = runner.communicate(timeout=120)
+        finally:
+            if runner.poll() is None:
+                runner.kill()
+                runner.wait()
+        assert runner.returncode == 0, output
+        turns.append([(t.goal.rotation_deg, t.goal.distance_mm, t.executed.rotation_deg,
+                       t.executed.distance_mm, list(t.predicted_vector), list(t.observed_vector),
+                       t.competence, t.region_id, t.frame_index, t.status)
+                      for t in RunBag(_bag(out)).turns()])
+    assert len(turns[0]) == 40
+    assert turns[0] == turns[1]
 
 
 def test_ctrl_c_stops_everything(ros_env, tmp_path):
