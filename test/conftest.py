@@ -37,3 +37,16 @@ def ros_env():
     env.update(ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', ROS_STATIC_PEERS='127.0.0.1',
                ROS_DOMAIN_ID=str(DOMAIN_ID), PYTHONUNBUFFERED='1')
     return env
+
+
+@pytest.fixture
+def ros_context():
+    """An rclpy context of this process on the tests' domain, without signal handlers."""
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.signals import SignalHandlerOptions
+    context = Context()
+    rclpy.init(context=context, domain_id=DOMAIN_ID,
+               signal_handler_options=SignalHandlerOptions.NO)
+    yield context
+    rclpy.try_shutdown(context=context)

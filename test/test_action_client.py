@@ -11,15 +11,12 @@ thread spins the server and the client, as the curiosity node's turn loop and ma
 import threading
 import time
 
-from conftest import DOMAIN_ID
 from curiosity_core.action_client import ActionClient
 from curiosity_msgs.action import Recentre
 import pytest
 import rclpy
 from rclpy.action import ActionClient as RclpyActionClient, ActionServer
-from rclpy.context import Context
 from rclpy.executors import MultiThreadedExecutor
-from rclpy.signals import SignalHandlerOptions
 
 WINDOW_S = 0.3
 
@@ -49,11 +46,9 @@ class SlowSends:
 
 
 @pytest.fixture
-def graph():
+def graph(ros_context):
     """A Recentre server and a client node, spun by an executor in a thread of their own."""
-    context = Context()
-    rclpy.init(context=context, domain_id=DOMAIN_ID,
-               signal_handler_options=SignalHandlerOptions.NO)
+    context = ros_context
     server_node = rclpy.create_node('recentre_server', context=context)
     client_node = rclpy.create_node('recentre_client', context=context)
 
@@ -71,7 +66,6 @@ def graph():
     server.destroy()
     server_node.destroy_node()
     client_node.destroy_node()
-    rclpy.shutdown(context=context)
     spinner.join(timeout=2.0)
 
 

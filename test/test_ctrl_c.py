@@ -15,12 +15,9 @@ import signal
 import subprocess
 import time
 
-from conftest import DOMAIN_ID
 from curiosity_msgs.msg import RobotPose, Turn
 import pytest
 import rclpy
-from rclpy.context import Context
-from rclpy.signals import SignalHandlerOptions
 
 TRIES = 6
 UP_TIMEOUT_S = 30.0
@@ -32,15 +29,11 @@ CASES = {
 
 
 @pytest.fixture
-def publisher_node():
+def publisher_node(ros_context):
     """A node of this process, on the test's domain, to publish from."""
-    context = Context()
-    rclpy.init(context=context, domain_id=DOMAIN_ID,
-               signal_handler_options=SignalHandlerOptions.NO)
-    node = rclpy.create_node('ctrl_c_flooder', context=context)
+    node = rclpy.create_node('ctrl_c_flooder', context=ros_context)
     yield node
     node.destroy_node()
-    rclpy.shutdown(context=context)
 
 
 def _flood(publisher, msg_type, seconds):

@@ -35,14 +35,9 @@ def _runner(ros_env, out, turns, *extra):
         env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 
-def _bag(out):
-    bags = [p for p in out.iterdir() if (p / 'metadata.yaml').is_file()]
-    assert len(bags) == 1, list(out.iterdir())
-    return bags[0]
-
-
-def test_short_run_end_to_end(ros_env, tmp_path):
-    runner = _runner(ros_env, tmp_path, 20)
+def _run(ros_env, out, turns):
+    """Run the experiment runner to its end; return its output, asserting it exited 0."""
+    runner = _runner(ros_env, out, turns)
     try:
         output, _ = runner.communicate(timeout=120)
     finally:
@@ -50,6 +45,17 @@ def test_short_run_end_to_end(ros_env, tmp_path):
             runner.kill()
             runner.wait()
     assert runner.returncode == 0, output
+    return output
+
+
+def _bag(out):
+    bags = [p for p in out.iterdir() if (p / 'metadata.yaml').is_file()]
+    assert len(bags) == 1, list(out.iterdir())
+    return bags[0]
+
+
+def test_short_run_end_to_end(ros_env, tmp_path):
+    output = _run(ros_env, tmp_path, 20)
     assert re.search(r'turn 20/20 \| \d+ categories \| [\d.]+ turns/s', output), output
     bag = _bag(tmp_path)
     run = yaml.safe_load((bag / 'experiment.yaml').read_text())
@@ -81,14 +87,7 @@ def test_the_same_seed_gives_the_same_turns_in_separate_runs(ros_env, tmp_path):
     for name in ('first', 'second'):
         out = tmp_path / name
         out.mkdir()
-        runner = _runner(ros_env, out, 40)
-        try:
-            output, _ = runner.communicate(timeout=120)
-        finally:
-            if runner.poll() is None:
-                runner.kill()
-                runner.wait()
-        assert runner.returncode == 0, output
+        _run(ros_env, out, 40)
         turns.append([(t.goal.rotation_deg, t.goal.distance_mm, t.executed.rotation_deg,
                        t.executed.distance_mm, list(t.predicted_vector), list(t.observed_vector),
                        t.competence, t.region_id, t.frame_index, t.status)
