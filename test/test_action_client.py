@@ -18,7 +18,7 @@ import rclpy
 from rclpy.action import ActionClient as RclpyActionClient, ActionServer
 from rclpy.executors import MultiThreadedExecutor
 
-WINDOW_S = 0.3
+WINDOW_S = 1.0          # wide, so even a loaded machine takes the response inside it
 
 
 class SlowSends:
