@@ -52,8 +52,8 @@ def best_interest(values, competences, vectors, low, high, window):
 @numba.njit(cache=True, nogil=True)
 def best_interest_value(values, competences, window):
     """Return the candidate maximising |L| * |G| * |P(L) - P(G)| (the first on a tie)."""
-    # Compiled: a split tries every candidate on every point, O(n²), ~100 µs in numpy for
-    # a region of 30 points at the paper's settings, ~5 µs here.
+    # Compiled: a split tries every candidate on every point, O(n²), ~80 µs in numpy for
+    # a region of 30 points at the paper's settings, ~3 µs here.
     n = len(values)
     ordered = np.sort(values)
     lower = np.empty(n, np.bool_)
