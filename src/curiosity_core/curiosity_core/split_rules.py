@@ -35,12 +35,6 @@ from curiosity_core.competence import cosine_similarity_matrix
 SMALL_SIDE_VARIANCE = 100.0
 
 
-def midpoint_candidates(values):
-    """Return the midpoints of consecutive sorted values."""
-    ordered = np.sort(np.asarray(values, np.float64))
-    return (ordered[:-1] + ordered[1:]) / 2.0
-
-
 def best_interest(values, competences, vectors, low, high, window):
     """Return Explauto's best_interest_diff split value."""
     values = np.asarray(values, np.float64)
@@ -98,15 +92,6 @@ def side_progress(members, side, competences, window):
             if seen == used:
                 break
     return abs(newer / (used - half) - older / half)
-
-
-@numba.njit(cache=True, nogil=True)
-def sides_progress(members, competences, window):
-    """Return side_progress of each row's True points: members is boolean (rows, n)."""
-    out = np.empty(members.shape[0])
-    for row in range(members.shape[0]):
-        out[row] = side_progress(members[row], True, competences, window)
-    return out
 
 
 def pairwise_variance_by_prefix(similarity):

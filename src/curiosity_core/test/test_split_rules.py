@@ -5,7 +5,7 @@ import itertools
 from curiosity_core.competence import cosine_similarity_matrix
 from curiosity_core.progress import learning_progress
 from curiosity_core.split_rules import (best_interest, median, middle,
-                                        pairwise_variance_by_prefix, sides_progress,
+                                        pairwise_variance_by_prefix, side_progress,
                                         SMALL_SIDE_VARIANCE, variance_cosine)
 from hypothesis import given, settings, strategies as st
 import numpy as np
@@ -84,9 +84,9 @@ def test_prefix_variances_equal_brute_force(n, dims, seed, nothing):
 @settings(max_examples=200, deadline=None)
 @given(st.lists(st.floats(0, 1), min_size=2, max_size=40), st.integers(1, 12),
        st.integers(0, 2**31 - 1))
-def test_sides_progress_equals_learning_progress_row_by_row(competences, window, seed):
+def test_side_progress_equals_learning_progress_row_by_row(competences, window, seed):
     competences = np.array(competences)
     members = np.random.default_rng(seed).random((7, len(competences))) < 0.5
     expected = [learning_progress(competences[row], window) for row in members]
-    assert np.allclose(sides_progress(members, competences, window), expected,
-                       rtol=1e-12, atol=1e-12)
+    assert np.allclose([side_progress(row, True, competences, window) for row in members],
+                       expected, rtol=1e-12, atol=1e-12)
