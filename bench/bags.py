@@ -28,18 +28,19 @@ import time
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / 'src' / 'curiosity_core'))
+for package in ('curiosity_core', 'curiosity_common', 'curiosity_bag'):
+    sys.path.insert(0, str(ROOT / 'src' / package))
 
+from curiosity_bag.bag_layout import bag_topics, curiosity_typestore  # noqa: E402
+from curiosity_bag.bag_reader import RunBag  # noqa: E402
+from curiosity_bag.bag_writer import BagWriter  # noqa: E402
+from curiosity_bag.run_metadata import encode_run_info  # noqa: E402
+from curiosity_common.topics import (FRAME_TOPIC, GROUND_TRUTH_TOPIC,  # noqa: E402
+                                     OBSERVATION_TOPIC, TREE_TOPIC, TURN_TOPIC)
 from curiosity_core.agent import CuriosityAgent  # noqa: E402
-from curiosity_core.bag_layout import (bag_topics, curiosity_typestore, FRAME_TOPIC,  # noqa
-                                       GROUND_TRUTH_TOPIC, OBSERVATION_TOPIC, TREE_TOPIC,
-                                       TURN_TOPIC)
-from curiosity_core.bag_reader import region_dict, RunBag  # noqa: E402
-from curiosity_core.bag_writer import BagWriter  # noqa: E402
 from curiosity_core.presets import preset_config  # noqa: E402
-from curiosity_core.replay import ReplayChecker  # noqa: E402
+from curiosity_core.replay import region_dict, ReplayChecker  # noqa: E402
 from curiosity_core.resume import rederive  # noqa: E402
-from curiosity_core.run_metadata import encode_run_info  # noqa: E402
 
 STORE = curiosity_typestore()
 T = STORE.types
@@ -128,7 +129,7 @@ def bench_record(folder, run):
 
 def bench_publish(turns):
     """Return the curiosity node's ms per turn to publish a frame and an observation."""
-    from curiosity_core.qos import TURN_DATA_QOS
+    from curiosity_common.ros.qos import TURN_DATA_QOS
     from curiosity_msgs.msg import Observation
     import rclpy
     from sensor_msgs.msg import Image

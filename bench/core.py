@@ -68,6 +68,7 @@ def _rss_bytes():
 def run_ours(dim, turns, seed):
     """Run our agent for turns turns; return timing and memory figures."""
     sys.path.insert(0, str(ROOT / 'src' / 'curiosity_core'))
+    sys.path.insert(0, str(ROOT / 'src' / 'curiosity_common'))
     from curiosity_core.agent import CuriosityAgent, warm_up
     from curiosity_core.config import AgentConfig
     if dim == 2:

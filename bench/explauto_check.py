@@ -26,6 +26,7 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'src' / 'curiosity_core'))
+sys.path.insert(0, str(ROOT / 'src' / 'curiosity_common'))
 sys.path.insert(0, str(ROOT / 'bench'))
 
 from core import explauto_shims  # noqa: E402

@@ -5,7 +5,7 @@ End-to-end turns per second through the node graph, and where the time of a turn
     source ros2_ws/setup.bash
     python bench/graph.py [--preset experiment2] [--turns 300] [--seed 0] [--embedder NAME]
 
-Runs `ros2 run curiosity_core experiment` (the five nodes, each its own process, on a DDS domain
+Runs `ros2 run curiosity_bringup experiment` (the five nodes, each its own process, on a DDS domain
 of its own) into a temporary folder and prints, from its experiment.yaml and its bag:
 
 - turns per second between the first and the last turn the runner saw, and the whole run's
@@ -38,7 +38,7 @@ def main():
     parser.add_argument('--keep', help='folder to keep the bag in (default: a temporary one)')
     args = parser.parse_args()
     out = pathlib.Path(args.keep or tempfile.mkdtemp(prefix='bench-graph-'))
-    argv = ['ros2', 'run', 'curiosity_core', 'experiment', '--preset', args.preset,
+    argv = ['ros2', 'run', 'curiosity_bringup', 'experiment', '--preset', args.preset,
             '--turns', str(args.turns), '--seed', str(args.seed), '--out', str(out)]
     if args.embedder:
         argv += ['--embedder', args.embedder]
@@ -49,7 +49,7 @@ def main():
         return 1
     bag = bags[0]
     run = yaml.safe_load((bag / 'experiment.yaml').read_text())
-    from curiosity_core.report.bag import read_run
+    from curiosity_report.bag import read_run
     turns = [t for t in read_run(bag).turns if t.status == 0]
     n = len(turns)
     per_turn = 1.0 / run['turns_per_s'] if run.get('turns_per_s') else None

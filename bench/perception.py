@@ -33,6 +33,7 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'src' / 'perception'))
+sys.path.insert(0, str(ROOT / 'src' / 'curiosity_common'))
 sys.path.insert(0, str(ROOT / 'src' / 'perception' / 'test'))
 os.environ.setdefault('HF_HUB_OFFLINE', '1')
 os.environ.setdefault('TRANSFORMERS_OFFLINE', '1')

@@ -11,7 +11,7 @@ thread spins the server and the client, as the curiosity node's turn loop and ma
 import threading
 import time
 
-from curiosity_core.action_client import ActionClient
+from curiosity_common.ros.action_client import ActionClient
 from curiosity_msgs.action import Recentre
 import pytest
 import rclpy

@@ -24,7 +24,7 @@ UP_TIMEOUT_S = 30.0
 
 CASES = {
     'wac': (['grounding', 'wac'], Turn, '/curiosity/turn', 'wac up'),
-    'curiosity': (['curiosity_core', 'curiosity'], RobotPose, '/cozmo/pose', 'bridge is up'),
+    'curiosity': (['curiosity', 'curiosity'], RobotPose, '/cozmo/pose', 'bridge is up'),
 }
 
 

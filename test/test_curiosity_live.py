@@ -1,7 +1,7 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
 The curiosity node across processes: the live loop against a fake bridge and perception
-(src/curiosity_core/test/fake_peers.py), time-outs and bad observations included, then replay
+(test/fake_peers.py), time-outs and bad observations included, then replay
 mode fed with the recorded messages.
 """
 
@@ -17,7 +17,7 @@ from procs import wait_for_log as _wait_for, stop_processes as _stop
 from curiosity_msgs.msg import InterestTree, Turn
 from rclpy.serialization import deserialize_message
 
-PEERS = ROOT / 'src' / 'curiosity_core' / 'test' / 'fake_peers.py'
+PEERS = ROOT / 'test' / 'fake_peers.py'
 TURNS = 10
 
 
@@ -43,7 +43,7 @@ def test_live_loop_then_replay(ros_env, tmp_path):
             env=ros_env, stdout=peers_log.open('w'), stderr=subprocess.STDOUT))
         assert _wait_for(peers_log, 'fake robot up', 20), peers_log.read_text()
         procs.append(subprocess.Popen(
-            ['ros2', 'run', 'curiosity_core', 'curiosity', '--ros-args', *params,
+            ['ros2', 'run', 'curiosity', 'curiosity', '--ros-args', *params,
              # Only the dropped goal (8 s) may exceed the time-out.
              '-p', f'turns:={TURNS}', '-p', 'action_timeout_s:=4.0',
              '-p', 'service_timeout_s:=1.0', '-p', 'retries:=0'],
@@ -88,10 +88,9 @@ def test_live_loop_then_replay(ros_env, tmp_path):
     procs = []
     try:
         procs.append(subprocess.Popen(
-            ['ros2', 'run', 'curiosity_core', 'curiosity', '--ros-args', *params,
-             '-p', 'mode:=replay'],
+            ['ros2', 'run', 'curiosity', 'replay', '--ros-args', *params],
             env=ros_env, stdout=replay_log.open('w'), stderr=subprocess.STDOUT))
-        assert _wait_for(replay_log, "mode 'replay'", 20), replay_log.read_text()
+        assert _wait_for(replay_log, 'replay up', 20), replay_log.read_text()
         player = subprocess.run([sys.executable, str(PEERS), 'play', str(record)], env=ros_env,
                                 capture_output=True, text=True, timeout=60)
         assert player.returncode == 0, player.stdout + player.stderr
@@ -104,5 +103,5 @@ def test_live_loop_then_replay(ros_env, tmp_path):
     assert codes == [0] and 'differ' not in text and 'Traceback' not in text, text
     matched = re.findall(r'regions at turn (\d+) match', text)
     assert len(matched) >= 2                               # the initial tree and the last one
-    assert re.search(r'curiosity shutting down \(replay: 10 turns, (\d+)/\1 snapshots match',
+    assert re.search(r'replay shutting down \(replay: 10 turns, (\d+)/\1 snapshots match',
                      text), text

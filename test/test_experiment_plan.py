@@ -1,8 +1,10 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """The plan of an experiment run (pure): perception per preset, fallbacks said, the commands."""
 
-from curiosity_core.experiment_plan import (BAG_TOPICS, Checkpoints, commands, make_plan,
-                                            perception_for)
+import re
+
+from curiosity_bringup.experiment_plan import (BAG_TOPICS, Checkpoints, commands, make_plan,
+                                               perception_for, unique_run_id)
 import pytest
 
 
@@ -30,13 +32,25 @@ def test_clip_and_embedder_override():
     assert not any('CLIP' in n for n in notes) and any('--embedder' in n for n in notes)
 
 
+def test_run_ids_are_the_documented_format_and_never_reuse_a_folder(tmp_path):
+    plan = make_plan('experiment2', 4, 20, tmp_path, '/cfg/experiment2.yaml')
+    assert re.fullmatch(r'\d{8}T\d{6}Z_experiment2_s4', plan.run_id), plan.run_id
+    (tmp_path / 'r1').mkdir()
+    assert unique_run_id(tmp_path, 'r1') == 'r1-1'
+    (tmp_path / 'r1-1.logs').mkdir()
+    assert unique_run_id(tmp_path, 'r1') == 'r1-2'
+    assert unique_run_id(tmp_path, 'r2') == 'r2'
+
+
 def test_commands(tmp_path):
     plan = make_plan('experiment2', 4, 20, tmp_path, '/cfg/experiment2.yaml', run_id='r1')
     argv = dict(commands(plan))
     assert list(argv) == ['recorder', 'wac', 'bridge', 'perception', 'curiosity']
-    assert argv['curiosity'][-6:] == ['--params-file', '/cfg/experiment2.yaml', '-p', 'seed:=4',
-                                      '-p', 'turns:=20']
-    assert f'bag_root:={tmp_path}' in argv['recorder'] and 'run_id:=r1' in argv['recorder']
+    assert argv['curiosity'][-8:] == ['--params-file', '/cfg/experiment2.yaml', '-p', 'seed:=4',
+                                      '-p', 'turns:=20', '-p', 'run_id:=r1']
+    # The run's id goes to curiosity only: the recorder learns it from the run's RunInfo.
+    assert f'bag_root:={tmp_path}' in argv['recorder']
+    assert not any('run_id' in a for a in argv['recorder'])
     assert 'seed:=4' in argv['bridge'] and 'backend:=sim' in argv['bridge']
     assert plan.bag == tmp_path / 'r1' and plan.logs == tmp_path / 'r1.logs'
     plan.recorder = 'bag'

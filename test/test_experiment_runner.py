@@ -1,6 +1,6 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The experiment runner end to end: `ros2 run curiosity_core experiment` starts the five nodes,
+The experiment runner end to end: `ros2 run curiosity_bringup experiment` starts the five nodes,
 runs a short experiment (presence embedder, for speed), stops every process it started and
 writes the report from the bag; two runs with one seed record the same turns; and Ctrl-C in the
 middle of a run leaves no process running and a bag that reads back.
@@ -29,7 +29,7 @@ def _alive(pid):
 
 def _runner(ros_env, out, turns, *extra):
     return subprocess.Popen(
-        ['ros2', 'run', 'curiosity_core', 'experiment', '--preset', 'experiment2',
+        ['ros2', 'run', 'curiosity_bringup', 'experiment', '--preset', 'experiment2',
          '--turns', str(turns), '--seed', '1', '--embedder', 'presence', '--out', str(out),
          '--domain-id', str(DOMAIN_ID), *extra],
         env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -72,7 +72,7 @@ def test_short_run_end_to_end(ros_env, tmp_path):
     for name in NODES:
         assert (bag / 'logs' / f'{name}.log').is_file()
     # The report again, from the bag alone.
-    again = subprocess.run(['ros2', 'run', 'curiosity_core', 'report', str(bag),
+    again = subprocess.run(['ros2', 'run', 'curiosity_report', 'report', str(bag),
                             '--out', str(tmp_path / 'again')], env=ros_env, capture_output=True,
                            text=True, timeout=60)
     assert again.returncode == 0, again.stderr
@@ -82,7 +82,7 @@ def test_short_run_end_to_end(ros_env, tmp_path):
 def test_the_same_seed_gives_the_same_turns_in_separate_runs(ros_env, tmp_path):
     # Through five processes and DDS: a goal run twice by a lost response (ros2/rclpy#1123)
     # or any timing-dependent draw would show here as a differing executed motion or frame.
-    from curiosity_core.bag_reader import RunBag
+    from curiosity_bag.bag_reader import RunBag
     turns = []
     for name in ('first', 'second'):
         out = tmp_path / name
@@ -128,6 +128,6 @@ def test_ctrl_c_stops_everything(ros_env, tmp_path):
     (['--turns', '0'], 'turns >= 1'),
 ])
 def test_bad_arguments(ros_env, argv, message):
-    done = subprocess.run(['ros2', 'run', 'curiosity_core', 'experiment', *argv], env=ros_env,
+    done = subprocess.run(['ros2', 'run', 'curiosity_bringup', 'experiment', *argv], env=ros_env,
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 2 and message in done.stderr, done.stderr

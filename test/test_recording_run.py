@@ -21,7 +21,7 @@ import time
 from conftest import ROOT
 from procs import wait_for_log as _wait_for, stop_processes as _stop
 
-PEERS = ROOT / 'src' / 'curiosity_core' / 'test' / 'fake_peers.py'
+PEERS = ROOT / 'test' / 'fake_peers.py'
 TURN, TREE = '/curiosity/turn', '/curiosity/interest_tree'
 
 
@@ -44,13 +44,13 @@ class Graph:
         return proc
 
     def recorder(self, name='recorder', *params):
-        proc, log = self.start(name, ['ros2', 'run', 'curiosity_core', 'recorder',
+        proc, log = self.start(name, ['ros2', 'run', 'curiosity_bag', 'recorder',
                                       '--ros-args', *params])
         assert _wait_for(log, 'recorder up', 20), log.read_text()
         return proc, log
 
-    def curiosity(self, name, *params):
-        return self.start(name, ['ros2', 'run', 'curiosity_core', 'curiosity', '--ros-args',
+    def curiosity(self, name, *params, executable='curiosity'):
+        return self.start(name, ['ros2', 'run', 'curiosity', executable, '--ros-args',
                                  *params])
 
     def stop(self):
@@ -93,7 +93,7 @@ def _run(graph, name, params, turns, recorder=True, recorder_params=()):
 
 
 def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
-    from curiosity_core.bag_reader import RunBag
+    from curiosity_bag.bag_reader import RunBag
     from mcap.reader import make_reader
     from rosbags.rosbag2 import Reader
     graph = Graph(ros_env, tmp_path)
@@ -115,6 +115,7 @@ def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
     run = RunBag(bag)
     assert run.info['seed'] == '3' and run.info['preset'] == 'experiment2'
     assert run.info['parameters']['turns'] == 300 and run.info['git_revision']
+    assert run.info['bag_format_version'] == 2 and run.info['messages_version'] == '2'
     recorded = run.turns()
     published = _jsonl_turns(record)
     assert [t.index for t in recorded] == list(range(300))
@@ -128,8 +129,8 @@ def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
     replay_log = tmp_path / 'replay.log'
     graph = Graph(ros_env, tmp_path)
     try:
-        graph.curiosity('replay', '-p', 'seed:=3', '-p', 'mode:=replay')
-        assert _wait_for(replay_log, "mode 'replay'", 20), replay_log.read_text()
+        graph.curiosity('replay', '-p', 'seed:=3', executable='replay')
+        assert _wait_for(replay_log, 'replay up', 20), replay_log.read_text()
         started = time.monotonic()
         player = subprocess.run([sys.executable, __file__, 'play', str(bag)], env=ros_env,
                                 capture_output=True, text=True, timeout=60)
@@ -147,8 +148,44 @@ def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
     assert last.turn_index == 299
 
 
+def _run_info(log, bag_root):
+    """Return the RunBag of the one bag a recorder's log names."""
+    from curiosity_bag.bag_reader import RunBag
+    found = re.search(r'\) into (\S+);', log.read_text())
+    assert found, log.read_text()
+    return RunBag(bag_root / found.group(1))
+
+
+def test_a_recorder_started_long_before_or_after_the_run_records_its_identity(ros_env,
+                                                                             tmp_path):
+    # The run's identity comes latched on /curiosity/run_info: no query, no time limit. The
+    # early recorder waits (here until curiosity starts; its 30 s would only make the test
+    # slower: nothing it waits on has a clock); the late one joins after the last turn.
+    graph = Graph(ros_env, tmp_path)
+    try:
+        graph.peers('id-peers')
+        early, early_log = graph.recorder('early', '-p', 'bag_root:=early')
+        _, log = graph.curiosity('id', '-p', 'seed:=7', '-p', 'preset:=experiment1',
+                                 '-p', 'turns:=15', '-p', 'max_points_per_region:=12')
+        assert _wait_for(log, '15 turns done', 60), log.read_text()
+        late, late_log = graph.recorder('late', '-p', 'bag_root:=late')
+        assert _wait_for(late_log, 'recording run', 20), late_log.read_text()
+        assert _wait_for(early_log, 'recording run', 20), early_log.read_text()
+    finally:
+        codes = graph.stop()
+    assert codes == [0] * len(codes)
+    for log in (early_log, late_log):
+        run = _run_info(log, tmp_path)
+        assert re.fullmatch(r'\d{8}T\d{6}Z_experiment1_s7', run.run_id), run.run_id
+        assert run.info['preset'] == 'experiment1' and run.info['seed'] == '7'
+        assert run.info['parameters']['max_points_per_region'] == 12
+        assert run.info['parameters']['seed'] == 7
+        assert [t.index for t in run.turns()] == list(range(15))
+    assert _run_info(early_log, tmp_path).run_id == _run_info(late_log, tmp_path).run_id
+
+
 def test_sigkill_of_the_recorder_then_reindex_keeps_every_written_turn(ros_env, tmp_path):
-    from curiosity_core.bag_reader import RunBag
+    from curiosity_bag.bag_reader import RunBag
     graph = Graph(ros_env, tmp_path)
     try:
         graph.peers('kill-peers')
@@ -168,7 +205,7 @@ def test_sigkill_of_the_recorder_then_reindex_keeps_every_written_turn(ros_env, 
     finally:
         graph.stop()
     bag = tmp_path / 'bags' / 'killed'
-    out = subprocess.run(['ros2', 'run', 'curiosity_core', 'reindex', str(bag)], env=ros_env,
+    out = subprocess.run(['ros2', 'run', 'curiosity_bag', 'reindex', str(bag)], env=ros_env,
                          capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stdout + out.stderr
     assert re.search(r'metadata.yaml: rebuilt from \d+ files', out.stdout), out.stdout
@@ -179,14 +216,14 @@ def test_sigkill_of_the_recorder_then_reindex_keeps_every_written_turn(ros_env, 
     for mine, theirs in zip(recovered, published):
         assert (mine.goal.rotation_deg, mine.competence) == (theirs.goal.rotation_deg,
                                                              theirs.competence)
-    bad = subprocess.run(['ros2', 'run', 'curiosity_core', 'reindex', str(tmp_path)],
+    bad = subprocess.run(['ros2', 'run', 'curiosity_bag', 'reindex', str(tmp_path)],
                          env=ros_env, capture_output=True, text=True, timeout=60)
     assert bad.returncode == 1 and 'holds no MCAP storage file' in bad.stderr
     assert 'Traceback' not in bad.stderr
 
 
 def test_a_resumed_run_goes_on_as_the_uninterrupted_run(ros_env, tmp_path):
-    from curiosity_core.bag_reader import RunBag
+    from curiosity_bag.bag_reader import RunBag
     graph = Graph(ros_env, tmp_path)
     try:
         parent, _ = _run(graph, 'parent', ['-p', 'seed:=5'], 20,
@@ -205,7 +242,7 @@ def test_a_resumed_run_goes_on_as_the_uninterrupted_run(ros_env, tmp_path):
     for mine, theirs in zip(resumed, uninterrupted[20:]):
         assert (mine.goal.rotation_deg, mine.goal.distance_mm, mine.competence) == (
             theirs.goal.rotation_deg, theirs.goal.distance_mm, theirs.competence)
-    from curiosity_core.bag_reader import region_dict
+    from curiosity_core.replay import region_dict
     # The peers' record of the uninterrupted run may stop a snapshot short of its end (it is
     # stopped right after the last turn): compare the latest snapshot both runs hold, keyed by
     # the number of turns in the tree (the root's point count).
@@ -215,7 +252,7 @@ def test_a_resumed_run_goes_on_as_the_uninterrupted_run(ros_env, tmp_path):
     assert shared and shared[-1].regions[0].point_count >= 29
     assert [region_dict(r) for r in shared[-1].regions] == \
         [region_dict(r) for r in whole_trees[shared[-1].regions[0].point_count].regions]
-    refused = subprocess.run(['ros2', 'run', 'curiosity_core', 'curiosity', '--ros-args', '-p',
+    refused = subprocess.run(['ros2', 'run', 'curiosity', 'curiosity', '--ros-args', '-p',
                               'seed:=6', '-p', f'resume_from:={parent}'], env=ros_env,
                              capture_output=True, text=True, timeout=30, cwd=tmp_path)
     assert refused.returncode == 2 and 'was recorded with seed [5]' in refused.stderr
@@ -232,7 +269,7 @@ def _jsonl_trees(path):
 
 def play(bag):
     """Publish a bag's turns and trees, raw CDR, in recorded order, as DDS takes them."""
-    from curiosity_core.qos import TREE_QOS, TURN_QOS
+    from curiosity_common.ros.qos import TREE_QOS, TURN_QOS
     from curiosity_msgs.msg import InterestTree, Turn
     import rclpy
     from rosbags.rosbag2 import Reader

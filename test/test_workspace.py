@@ -17,8 +17,8 @@ import pytest
 NODES = [
     ('cozmo_bridge', 'bridge', r"bridge up, back-end 'sim'"),
     ('perception', 'perception', r'perception up'),
-    ('curiosity_core', 'curiosity', r"curiosity up, preset 'experiment2'"),
-    ('curiosity_core', 'recorder', r'recorder up'),
+    ('curiosity', 'curiosity', r"curiosity up, preset 'experiment2'"),
+    ('curiosity_bag', 'recorder', r'recorder up'),
     ('grounding', 'wac', r'wac up'),
 ]
 # Lines that show the nodes talking over DDS, each in the log of the node that heard it. The
@@ -61,7 +61,7 @@ def test_nodes_start_talk_and_stop_cleanly_on_ctrl_c(ros_env, tmp_path):
 
 
 @pytest.mark.parametrize('package,exe,argument,named', [
-    ('curiosity_core', 'curiosity', 'preset:=bogus', "'preset'"),
+    ('curiosity', 'curiosity', 'preset:=bogus', "'preset'"),
     ('cozmo_bridge', 'bridge', 'backend:=nao', "'backend'"),
     ('perception', 'perception', 'embedder:=resnet', "'embedder'"),
 ])
@@ -161,7 +161,7 @@ def test_no_rtps_packet_leaves_the_host(ros_env, tmp_path):
         log = tmp_path / 'curiosity.log'
         nodes.append(subprocess.Popen(['ros2', 'run', 'cozmo_bridge', 'bridge'], env=ros_env,
                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
-        nodes.append(subprocess.Popen(['ros2', 'run', 'curiosity_core', 'curiosity'],
+        nodes.append(subprocess.Popen(['ros2', 'run', 'curiosity', 'curiosity'],
                                       env=ros_env, stdout=log.open('w'),
                                       stderr=subprocess.STDOUT))
         assert _wait_for(log, TALK['curiosity'], 20), log.read_text()

@@ -2,32 +2,15 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>curiosity_core</name>
-  <version>0.1.0</version>
-  <description>The Intelligent Adaptive Curiosity loop (interest tree, LWLR sensorimotor model) and the turn recorder.</description>
+  <version>0.2.0</version>
+  <description>The Intelligent Adaptive Curiosity library: interest tree, split rules, competence, sampling, LWLR sensorimotor model, the agent, the turn loop, replay and resume. Plain Python, no ROS.</description>
   <maintainer email="maintainers@curious-cozmo.invalid">Curious Cozmo maintainers</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>rclpy</exec_depend>
-  <exec_depend>curiosity_msgs</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
-  <exec_depend>builtin_interfaces</exec_depend>
-  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>curiosity_common</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-numba</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>ament_index_python</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
-  <!-- the recorder's bags: rosbags and mcap come from PyPI (no rosdep keys) -->
-  <exec_depend>python3-rosbags</exec_depend>
-  <exec_depend>python3-mcap</exec_depend>
-  <!-- the experiment runner starts these nodes; the report draws with matplotlib -->
-  <exec_depend>cozmo_bridge</exec_depend>
-  <exec_depend>perception</exec_depend>
-  <exec_depend>grounding</exec_depend>
-  <exec_depend>std_srvs</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-sklearn</exec_depend>
 
   <test_depend>ament_flake8</test_depend>
   <test_depend>ament_pep257</test_depend>

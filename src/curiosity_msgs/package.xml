@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>curiosity_msgs</name>
-  <version>0.1.0</version>
+  <version>0.2.0</version>
   <description>Messages, services and actions of the curious Cozmo node graph: motor commands,
     observations, turns, interest-tree snapshots, category predictions, the motion and recentre
     actions, and the perceive / label / classify services.</description>

@@ -9,12 +9,12 @@ the robot moves), the pose on /cozmo/pose and, in the simulator, each frame's gr
 """
 
 import math
-import signal
 import sys
 import threading
 import time
 
 from builtin_interfaces.msg import Duration
+from curiosity_common.ros.node_main import run_node
 from curiosity_msgs.action import ExecuteMotion, Recentre
 from curiosity_msgs.msg import GroundTruth, MotorCommand, RobotPose
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
@@ -22,10 +22,9 @@ from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescr
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import Image
 
 from . import motion
@@ -283,6 +282,22 @@ class BridgeNode(Node):
         """Whether a motion or recentre goal is running."""
         return self._busy
 
+    def drain(self, executor):
+        """After a stop request: let a running goal abort and its result go out."""
+        # The context stays valid meanwhile, so nothing is published into a dead context.
+        self.stopping.set()
+        deadline = time.monotonic() + 5.0
+        while rclpy.ok() and self.busy and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        settle = time.monotonic() + 0.3        # the aborted goal's result goes out meanwhile
+        while rclpy.ok() and time.monotonic() < settle:
+            executor.spin_once(timeout_sec=0.05)
+
+    def finish(self):
+        """Stop what still runs before the executor and the node go ('' : no summary)."""
+        self.stopping.set()
+        return ''
+
     def _release(self):
         with self._busy_lock:
             self._busy = False
@@ -413,44 +428,9 @@ class BridgeNode(Node):
 
 def main(args=None):
     """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
-    # The signals only ask the loop to stop: the context stays valid until a running motion has
-    # aborted and its result has gone out, so nothing is published into a dead context.
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    asked_to_stop = threading.Event()
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: asked_to_stop.set())
-    node = None
-    executor = None
-    try:
-        node = BridgeNode()
-        # Threads: the stream keeps publishing and cancel requests arrive while a goal runs.
-        executor = MultiThreadedExecutor(num_threads=4)
-        executor.add_node(node)
-        # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
-        while rclpy.ok() and not asked_to_stop.is_set():
-            executor.spin_once(timeout_sec=0.2)
-        node.stopping.set()
-        deadline = time.monotonic() + 5.0
-        while rclpy.ok() and node.busy and time.monotonic() < deadline:
-            executor.spin_once(timeout_sec=0.05)
-        settle = time.monotonic() + 0.3        # the aborted goal's result goes out meanwhile
-        while rclpy.ok() and time.monotonic() < settle:
-            executor.spin_once(timeout_sec=0.05)
-    except ExternalShutdownException:
-        pass
-    except ValueError as error:
-        print(f'bridge: {error}', file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.stopping.set()
-        if executor is not None:
-            executor.shutdown(timeout_sec=5.0)
-        if node is not None:
-            node.destroy_node()
-            rclpy.logging.get_logger('bridge').info('bridge shutting down')
-        rclpy.try_shutdown()
-    return 0
+    # Threads: the stream keeps publishing and cancel requests arrive while a goal runs.
+    return run_node('bridge', BridgeNode, args,
+                    executor_class=lambda: MultiThreadedExecutor(num_threads=4), period_s=0.2)
 
 
 if __name__ == '__main__':

@@ -30,17 +30,9 @@ from neighbours that all saw nothing reproduces -1 only up to rounding.
 
 import math
 
+from curiosity_common.nothing_seen import is_nothing_seen, NOTHING_SEEN_ATOL, \
+    NOTHING_SEEN_VALUE
 import numpy as np
-
-NOTHING_SEEN_VALUE = -1.0
-NOTHING_SEEN_ATOL = 1e-6
-
-
-def nothing_seen(vector):
-    """Return True when vector is the all -1 'nothing seen' vector."""
-    vector = np.asarray(vector)
-    return vector.size > 0 and bool(np.all(np.abs(vector - NOTHING_SEEN_VALUE)
-                                           <= NOTHING_SEEN_ATOL))
 
 
 def competence_dist(target, reached, dist_min=0.0, dist_max=1.0):
@@ -57,7 +49,7 @@ def competence_exp(target, reached, dist_min=0.0, dist_max=1.0, power=1.0):
 
 def cosine_similarity(a, b):
     """Return cos(a, b) with the 'nothing seen' and zero-vector rules of the module doc."""
-    a_none, b_none = nothing_seen(a), nothing_seen(b)
+    a_none, b_none = is_nothing_seen(a), is_nothing_seen(b)
     if a_none or b_none:
         return 1.0 if a_none and b_none else 0.0
     a = np.asarray(a, np.float64)

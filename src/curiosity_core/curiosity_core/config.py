@@ -4,6 +4,7 @@
 from dataclasses import dataclass, field
 import math
 
+from curiosity_common.motor import AXIS_NAMES, MOTOR_HIGH, MOTOR_LOW
 from curiosity_core.competence import COMPETENCES
 from curiosity_core.sampling import SAMPLING_MODES
 from curiosity_core.split_rules import SPLIT_RULES
@@ -13,9 +14,9 @@ from curiosity_core.split_rules import SPLIT_RULES
 class AgentConfig:
     """Everything that fixes an agent's behaviour, but the seed."""
 
-    motor_low: tuple = (-180.0, -80.0)
-    motor_high: tuple = (180.0, 80.0)
-    axis_names: tuple = ('rotation_deg', 'distance_mm')
+    motor_low: tuple = MOTOR_LOW
+    motor_high: tuple = MOTOR_HIGH
+    axis_names: tuple = AXIS_NAMES
     max_points_per_region: int = 30
     max_depth: int = 20
     progress_window: int = 10

@@ -1,6 +1,6 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The experiment presets of the paper (DESIGN.md §1), as AgentConfig values.
+The experiment presets of the paper, as AgentConfig values: the algorithm's side of a preset.
 
 | preset      | sensory (perception's side)       | competence          | split           |
 |-------------|-----------------------------------|---------------------|-----------------|
@@ -14,6 +14,9 @@ All: max region size 30, epsilon-greedy with eps 0.1, progress window 10 (the pa
 default exp(-min(d, 10)). The embedder is perception's parameter; the sensory dimension is
 taken from the first observation (sensory_dim 0) except in the baseline, where a vector that
 is not 1-d means perception runs the wrong embedder and every such turn is refused.
+Perception's side of a preset (which detector and embedder) is the experiment runner's
+(curiosity_bringup.experiment_plan); the params files config/<preset>.yaml of the curiosity
+package only name the preset.
 """
 
 import dataclasses

@@ -2,9 +2,10 @@
 
 import math
 
+from curiosity_common.nothing_seen import is_nothing_seen as nothing_seen
 from curiosity_core.competence import (competence_cosine, competence_dist, competence_exp,
                                        cosine_similarity, cosine_similarity_matrix,
-                                       make_competence, nothing_seen)
+                                       make_competence)
 import numpy as np
 import pytest
 

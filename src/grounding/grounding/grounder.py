@@ -14,11 +14,11 @@ checked before anything changes: a refused request leaves the state as it was.
 from collections import OrderedDict
 from dataclasses import dataclass
 
+from curiosity_common.ground_truth import object_in_view
 import numpy as np
 
 from .category_tree import CategoryTree
 from .evaluation import evaluate
-from .ground_truth import object_in_view
 from .lexicon import Lexicon, validate_word
 from .wac import as_vectors, NotTrainedError, WordsAsClassifiers
 

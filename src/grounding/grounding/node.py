@@ -16,20 +16,15 @@ them to ROS. Bad input gets success false and a message naming the fault; nothin
 
 import json
 import pathlib
-import signal
 import sys
-import threading
 
+from curiosity_common.ros.node_main import run_node
 from curiosity_msgs.msg import GroundTruth, InterestTree, Turn
 from curiosity_msgs.srv import Classify, LabelCategory
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
-import rclpy
-from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
@@ -243,7 +238,7 @@ class WacNode(Node):
         response.success, response.message = True, report
         return response
 
-    def summary(self):
+    def finish(self):
         """Return a one-line account for the shutdown log."""
         return (f'{len(self.grounder.categories)} categories, '
                 f'{len(self.grounder.dataset()[1])} exemplars, {len(self.grounder.lexicon)} '
@@ -252,34 +247,7 @@ class WacNode(Node):
 
 def main(args=None):
     """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
-    # The signals only set a flag that the loop polls: rclpy's own handler raises
-    # KeyboardInterrupt wherever the main thread is, and inside a take it becomes a
-    # RuntimeError and exit code 1 (seen in CI; ros/joint_state_publisher#117).
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    asked_to_stop = threading.Event()
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: asked_to_stop.set())
-    node = None
-    try:
-        node = WacNode()
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        while rclpy.ok() and not asked_to_stop.is_set():
-            executor.spin_once(timeout_sec=0.1)
-    except ExternalShutdownException:
-        pass
-    except (ValueError, ParameterException) as error:
-        print(f'wac: {error}', file=sys.stderr)
-        return 2
-    finally:
-        summary = ''
-        if node is not None:
-            summary = f' ({node.summary()})'
-            node.destroy_node()
-        # The node is destroyed: log through the plain logger, not its rosout publisher.
-        rclpy.logging.get_logger('wac').info(f'wac shutting down{summary}')
-        rclpy.try_shutdown()
-    return 0
+    return run_node('wac', WacNode, args)
 
 
 if __name__ == '__main__':

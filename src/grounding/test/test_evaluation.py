@@ -3,9 +3,9 @@
 
 import json
 
+from curiosity_common.ground_truth import NONE, object_in_view
 from grounding.category_tree import CategoryTree
 from grounding.evaluation import evaluate, held_out_count, majority_objects
-from grounding.ground_truth import NONE, object_in_view
 from grounding.report import render_markdown
 from grounding.synthetic import synthetic_run
 import numpy as np

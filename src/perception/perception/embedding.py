@@ -11,11 +11,6 @@ import cv2
 import numpy as np
 
 
-def nothing_seen(dimension):
-    """Return the sensory vector of an empty view: ``dimension`` times -1."""
-    return np.full(dimension, -1.0, dtype=np.float32)
-
-
 def torch_device(device):
     """Return the torch.device of the 'device' parameter, or raise naming the parameter."""
     import torch

@@ -16,21 +16,18 @@ parameter, the path and the files expected there).
 """
 
 import array
-import signal
 import sys
 import threading
 
+from curiosity_common.ros.node_main import run_node
 from curiosity_msgs.msg import Observation
 from curiosity_msgs.srv import Perceive
 import numpy as np
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
-import rclpy
 from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import (HistoryPolicy, QoSProfile, qos_profile_sensor_data,
                        ReliabilityPolicy)
-from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import Image, RegionOfInterest
 
 from perception.detection import from_box
@@ -203,7 +200,7 @@ class PerceptionNode(Node):
             self.perceived += 1
             self._publisher.publish(observation)
 
-    def summary(self):
+    def finish(self):
         """Return the counts for the last log line."""
         return (f'{self.served} perceive calls, {self.received} camera frames, '
                 f'{self.perceived} perceived live, {self.dropped} dropped')
@@ -219,33 +216,8 @@ class PerceptionNode(Node):
 
 def main(args=None):
     """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
-    # The signals only set a flag that the loop polls: rclpy's own handler raises
-    # KeyboardInterrupt wherever the main thread is, and inside a take it becomes a
-    # RuntimeError and exit code 1 (seen in CI; ros/joint_state_publisher#117).
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    asked_to_stop = threading.Event()
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: asked_to_stop.set())
-    node = None
-    try:
-        node = PerceptionNode()
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        while rclpy.ok() and not asked_to_stop.is_set():
-            executor.spin_once(timeout_sec=0.1)
-    except ExternalShutdownException:
-        pass
-    except (ValueError, OSError, ImportError, ParameterException) as error:
-        print(f'perception: {error}', file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            summary = node.summary()
-            node.destroy_node()
-            # The node is destroyed: log through the plain logger, not its rosout publisher.
-            rclpy.logging.get_logger('perception').info(f'perception shutting down ({summary})')
-        rclpy.try_shutdown()
-    return 0
+    return run_node('perception', PerceptionNode, args,
+                    errors=(ValueError, OSError, ImportError, ParameterException))
 
 
 if __name__ == '__main__':

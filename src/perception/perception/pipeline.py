@@ -12,7 +12,7 @@ import typing
 
 import numpy as np
 
-from perception.embedding import nothing_seen
+from curiosity_common.nothing_seen import nothing_seen_vector
 
 DETECTORS = ('threshold', 'sam', 'yolo')
 EMBEDDERS = ('efficientnet', 'clip', 'dinov2', 'presence')
@@ -118,7 +118,7 @@ class Perception:
         """Return the Percept of an RGB uint8 (height, width, 3) frame."""
         detection = self.detector.detect(frame)
         if detection is None:
-            vector = nothing_seen(self.embedder.dimension)
+            vector = nothing_seen_vector(self.embedder.dimension)
         else:
             vector = self.embedder.embed(frame, detection)
         return Percept(object_present=detection is not None, vector=vector,

@@ -1,0 +1,8 @@
+# The paper's experiment 1: cosine competence, best-interest split.
+# The preset carries the algorithm's choices (curiosity_core.presets); every other parameter
+# keeps the node's default (`ros2 param describe /curiosity <name>`). Add one here, or pass
+# -p name:=value, to change it:
+#   ros2 run curiosity curiosity --ros-args --params-file <this file> -p seed:=7
+/curiosity:
+  ros__parameters:
+    preset: experiment1

@@ -1,0 +1,283 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+The `curiosity` node: the IAC loop over ROS 2, driving the robot.
+
+Each turn (curiosity_core.turn_loop) the agent samples a goal and predicts; the node sends it to
+the bridge's ExecuteMotion action, asks perception's Perceive service for the observation of the
+returned frame, lets the agent learn, and publishes the Turn and the tree snapshot. It also
+publishes the turn's observation (frame not attached) and captured frame, both stamped with the
+turn's stamp, for the recorder. The model lives here, so a bridge or perception crash loses
+nothing learned so far.
+
+At start it decides the run's identity (RunInfo: run id, preset, seed, parameters, parent run)
+and latches it on /curiosity/run_info, where a recorder finds it whenever it starts. With
+`resume_from` (a run's bag folder) it first re-derives the run's state from the recorded turns
+(curiosity_core.resume) and then goes on for `turns` more turns.
+
+The turn loop runs in a thread of its own and waits on futures that the spinning executor
+completes, so callbacks (the pose, action and service responses) are never blocked.
+"""
+
+import gc
+import json
+import sys
+import threading
+
+from curiosity.messages import tree_message, turn_message
+from curiosity.parameters import agent_config, agent_specs, declare, floats, ints
+from curiosity_common.ros.action_client import ActionClient
+from curiosity_common.ros.node_main import run_node
+from curiosity_common.ros.qos import (RUN_INFO_QOS, TREE_PUBLISHER_QOS, TURN_DATA_QOS,
+                                      TURN_PUBLISHER_QOS)
+from curiosity_common.run_id import check_run_id, make_run_id
+from curiosity_common.topics import (CAMERA_FRAME_ID, EXECUTE_MOTION_ACTION, FRAME_TOPIC,
+                                     OBSERVATION_TOPIC, PERCEIVE_SERVICE, POSE_TOPIC,
+                                     RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC)
+from curiosity_core.agent import CuriosityAgent, warm_up
+from curiosity_core.turn_loop import NoAnswer, NoResult, NotAccepted, TurnFailed, TurnLoop
+from curiosity_msgs.action import ExecuteMotion
+from curiosity_msgs.msg import InterestTree, MotorCommand, Observation, RobotPose, RunInfo, Turn
+from curiosity_msgs.srv import Perceive
+import rclpy
+from rclpy.duration import Duration
+from rclpy.node import Node
+from sensor_msgs.msg import Image
+
+
+class CuriosityNode(Node):
+    """Drives the IAC loop: one turn after the other, until `turns` are done."""
+
+    def __init__(self):
+        super().__init__('curiosity')
+        p = declare(self, agent_specs() + [
+            ('mode', 'live', "'live' only: replay is its own node (ros2 run curiosity replay)",
+             {}),
+            ('turns', 300, 'number of turns of the run (0: run until stopped)',
+             {'integer_range': ints(0, 10**7)}),
+            ('run_id', '', "the run's id, which names its bag folder; '' = "
+             '<UTC time>_<preset>_s<seed>, decided at start', {}),
+            ('action_timeout_s', 60.0, 'seconds to wait for the motion action (per try)',
+             {'floating_point_range': floats(0.1, 3600.0)}),
+            ('service_timeout_s', 10.0, 'seconds to wait for perception (per try)',
+             {'floating_point_range': floats(0.1, 3600.0)}),
+            ('retries', 1, 'tries after a time-out before the turn is marked failed',
+             {'integer_range': ints(0, 100)}),
+            ('return_to_centre', True, 'ask the bridge to return to the centre after capture',
+             {}),
+            ('resume_from', '', "a run's bag folder (bags/<run-id>) to rebuild the state from "
+             "and go on for 'turns' more turns; '' = a fresh run", {}),
+        ])
+        if p['mode'] != 'live':
+            raise ValueError(f"parameter 'mode' is '{p['mode']}'; the curiosity node only "
+                             "drives live runs: replay a bag with `ros2 run curiosity replay`")
+        self.preset, self.seed, self.turns = p['preset'], p['seed'], p['turns']
+        self.config = agent_config(p)
+        if p['run_id']:
+            check_run_id(p['run_id'])
+        self.action_timeout = p['action_timeout_s']
+        self.service_timeout = p['service_timeout_s']
+        self.return_to_centre = p['return_to_centre']
+        self._stop = threading.Event()
+        self._seen_bridge = False
+        self._pose_subscription = self.create_subscription(
+            RobotPose, POSE_TOPIC, self._on_pose, 10)
+        seconds = warm_up()
+        if seconds > 1.0:
+            self.get_logger().info(f"compiled the core's kernels in {seconds:.1f} s (numba; "
+                                   'cached for the next runs)')
+        resumed, parent_id = '', ''
+        if p['resume_from']:
+            self.agent, resumed, parent_id = self._resume(p['resume_from'])
+        else:
+            self.agent = CuriosityAgent(self.config, self.seed)
+        self.loop = TurnLoop(self.agent, self.seed, self._execute_once, self._perceive_once,
+                             retries=p['retries'], action_timeout_s=self.action_timeout,
+                             service_timeout_s=self.service_timeout,
+                             stopping=self._stop.is_set)
+        self.run_info = self._run_info(p, parent_id)
+        self.create_publisher(RunInfo, RUN_INFO_TOPIC, RUN_INFO_QOS).publish(self.run_info)
+        self._turn_publisher = self.create_publisher(Turn, TURN_TOPIC, TURN_PUBLISHER_QOS)
+        self._tree_publisher = self.create_publisher(InterestTree, TREE_TOPIC,
+                                                     TREE_PUBLISHER_QOS)
+        self._observation_publisher = self.create_publisher(Observation, OBSERVATION_TOPIC,
+                                                            TURN_DATA_QOS)
+        self._frame_publisher = self.create_publisher(Image, FRAME_TOPIC, TURN_DATA_QOS)
+        self._tree_publisher.publish(self._tree(max(0, self.agent.turns - 1)))
+        if resumed:
+            self.get_logger().info(resumed)
+        self._motion = ActionClient(self, ExecuteMotion, EXECUTE_MOTION_ACTION)
+        self._perceive = self.create_client(Perceive, PERCEIVE_SERVICE)
+        self.get_logger().info(
+            f"curiosity up, preset '{self.preset}', seed {self.seed}, run "
+            f'{self.run_info.run_id}: {self.config.split_rule} split, '
+            f'{self.config.competence} competence; published the interest tree at turn 0; '
+            f'waiting for the bridge on {POSE_TOPIC} and {EXECUTE_MOTION_ACTION}')
+        self._thread = threading.Thread(target=self._run, name='curiosity-loop', daemon=True)
+        self._thread.start()
+
+    def _run_info(self, p, parent_id):
+        info = RunInfo(run_id=p['run_id'] or make_run_id(self.preset, self.seed),
+                       preset=self.preset, seed=self.seed, turns_requested=self.turns,
+                       parameters_json=json.dumps(p, sort_keys=True),
+                       parent_run_id=parent_id, parent_path=p['resume_from'],
+                       messages_version=RunInfo.MESSAGES_VERSION)
+        info.header.stamp = self.get_clock().now().to_msg()
+        return info
+
+    def _tree(self, turn_index):
+        return tree_message(self.config, self.agent, turn_index,
+                            self.get_clock().now().to_msg())
+
+    def _on_pose(self, pose):
+        if not self._seen_bridge:
+            self._seen_bridge = True
+            self.get_logger().info(
+                f'bridge is up: robot at ({pose.x_mm:.0f} mm, {pose.y_mm:.0f} mm), '
+                f'heading {pose.heading_deg:.1f} deg')
+
+    def _resume(self, bag_dir):
+        from curiosity_bag.bag_reader import BagError, lineage
+        from curiosity_core.resume import rederive
+        try:
+            chain = lineage(bag_dir)
+            turns = [turn for run in chain for turn in run.turns()]
+        except BagError as error:
+            raise ValueError(f"parameter 'resume_from': {error}") from None
+        recorded = {int(t.seed) for t in turns}
+        if recorded and recorded != {self.seed}:
+            raise ValueError(f"parameter 'resume_from': {bag_dir} was recorded with seed "
+                             f'{sorted(recorded)}; this node has seed {self.seed} (pass -p '
+                             f'seed:={min(recorded)})')
+        agent = rederive(self.config, self.seed, turns, where=str(bag_dir))
+        return agent, (f'resuming run {chain[-1].run_id}: re-derived {agent.turns} turns '
+                       f'({agent.learned} learned, {len(agent.tree.leaves)} categories) from '
+                       f'{len(chain)} bag(s); going on for {self.turns} more turns'), \
+            chain[-1].run_id
+
+    # -- the loop -------------------------------------------------------------------------
+
+    def drain(self, executor):
+        """Stop the turn loop (it polls the stop flag at least every 0.2 s)."""
+        self._stop.set()
+        self._thread.join(timeout=5.0)
+
+    def finish(self):
+        """Return a one-line account of the run, for the shutdown line."""
+        self.drain(None)
+        return f'{self.agent.turns} turns, {self.loop.failed} failed'
+
+    def destroy_node(self):
+        """Release the action client before the node."""
+        motion = getattr(self, '_motion', None)
+        if motion is not None:
+            # rclpy's ActionClient keeps a rosout sublogger ('curiosity.action_client') until
+            # its logger object is collected; while it lives, the plain 'curiosity' logger still
+            # routes to the node's dead rosout publisher and the last log line fails.
+            motion.destroy()
+            self._motion = None
+            del motion
+            gc.collect()
+        return super().destroy_node()
+
+    def _wait(self, future, timeout):
+        done = threading.Event()
+        future.add_done_callback(lambda _: done.set())
+        deadline = timeout
+        while not self._stop.is_set() and deadline > 0:
+            if done.wait(min(0.2, deadline)):
+                return True
+            deadline -= 0.2
+        return done.is_set()
+
+    def _wait_for_peers(self):
+        for what, ready in ((f'the bridge action {EXECUTE_MOTION_ACTION}',
+                             self._motion.server_is_ready),
+                            (f'the perception service {PERCEIVE_SERVICE}',
+                             self._perceive.service_is_ready)):
+            waited = 0.0
+            while not ready():
+                if self._stop.wait(0.5):
+                    return False
+                if waited % 10.0 == 0.0:
+                    self.get_logger().info(f'waiting for {what}')
+                waited += 0.5
+        self.get_logger().info(f'{EXECUTE_MOTION_ACTION} and {PERCEIVE_SERVICE} are up: '
+                               'starting the loop')
+        return True
+
+    def _run(self):
+        try:
+            if not self._wait_for_peers():
+                return
+            done = 0
+            while not self._stop.is_set() and (self.turns == 0 or done < self.turns):
+                record = self.loop.turn()
+                if record is not None:
+                    self._publish(record)
+                done += 1
+            if not self._stop.is_set():
+                self.get_logger().info(
+                    f'{done} turns done ({self.loop.failed} failed), '
+                    f'{len(self.agent.tree.leaves)} categories')
+        except Exception as error:  # noqa: B902 - a shutdown mid-wait must not print a trace
+            if not self._stop.is_set() and rclpy.ok():
+                self.get_logger().error(f'turn loop stopped: {error!r}')
+
+    def _execute_once(self, goal):
+        request = ExecuteMotion.Goal(command=MotorCommand(rotation_deg=float(goal[0]),
+                                                          distance_mm=float(goal[1])),
+                                     return_to_centre=self.return_to_centre)
+        request.time_allowance = Duration(seconds=self.action_timeout).to_msg()
+        sent = self._motion.send_goal_async(request)
+        if not self._wait(sent, self.service_timeout):
+            raise NotAccepted()
+        handle = sent.result()
+        if not handle.accepted:
+            raise TurnFailed(Turn.STATUS_MOTION_FAILED, 'the bridge rejected the goal')
+        result = handle.get_result_async()
+        if not self._wait(result, self.action_timeout):
+            handle.cancel_goal_async()
+            raise NoResult()
+        answer = result.result().result
+        if answer.error_code != ExecuteMotion.Result.ERROR_NONE:
+            raise TurnFailed(Turn.STATUS_MOTION_FAILED,
+                             f'bridge error {answer.error_code}: {answer.error_msg}')
+        return answer
+
+    def _perceive_once(self, frame):
+        future = self._perceive.call_async(Perceive.Request(frame=frame, attach_frame=False))
+        if not self._wait(future, self.service_timeout):
+            raise NoAnswer()
+        response = future.result()
+        if not response.success:
+            raise TurnFailed(Turn.STATUS_PERCEPTION_FAILED,
+                             f'perception failed: {response.message}')
+        return response.observation
+
+    def _publish(self, record):
+        if record.status != Turn.STATUS_OK:
+            self.get_logger().warning(f'turn {record.index} failed: {record.status_message} '
+                                      f'({self.loop.failed} failed so far)')
+        turn = turn_message(record, self.get_clock().now().to_msg())
+        if record.motion is not None:
+            # The turn's data carry its stamp, so the recorder's topics pair up by stamp.
+            frame = record.motion.frame
+            frame.header.stamp = turn.header.stamp
+            frame.header.frame_id = CAMERA_FRAME_ID
+            self._frame_publisher.publish(frame)
+        if record.observation is not None:
+            observation = record.observation
+            observation.header.stamp = turn.header.stamp
+            observation.frame_index = observation.frame_index or record.motion.frame_index
+            self._observation_publisher.publish(observation)
+        self._turn_publisher.publish(turn)
+        self._tree_publisher.publish(self._tree(record.index))
+
+
+def main(args=None):
+    """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
+    return run_node('curiosity', CuriosityNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,33 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'curiosity'
+
+setup(
+    name=package_name,
+    version='0.2.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', sorted(glob.glob('config/*.yaml'))),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='Curious Cozmo maintainers',
+    maintainer_email='maintainers@curious-cozmo.invalid',
+    description=(
+        'The curiosity nodes: the live IAC loop that drives the robot, and replay, which '
+        'checks a recorded run.'),
+    license='Apache-2.0',
+    # colcon runs pytest itself; `tests_require` would make it run 0 tests on setuptools >= 72.
+    extras_require={'test': ['pytest']},
+    entry_points={
+        'console_scripts': [
+            'curiosity = curiosity.node:main',
+            'replay = curiosity.replay_node:main',
+        ],
+    },
+)

@@ -1,0 +1,131 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+Read a run's bag back (rosbags, no rclpy): its run info, turns and tree snapshots.
+
+    run = RunBag('bags/20261214T041500Z_experiment2_s0')
+    run.info['seed'], run.turns(), run.trees()
+    lineage('bags/<child>')      # [root run, ..., child]: a resumed run's ancestors first
+
+The storage files are checked before rosbags opens them, so a truncated or corrupt file, a
+folder without metadata.yaml or a bag of another project raises BagError naming the file and
+what is wrong (and, where it helps, the reindex command).
+"""
+
+import pathlib
+
+from rosbags.rosbag2 import Reader, ReaderError
+from rosbags.typesys import get_typestore, Stores
+import yaml
+
+from curiosity_bag.bag_layout import TREE_TOPIC, TURN_TOPIC, typestore_from_bag
+from curiosity_bag.errors import BagError
+from curiosity_bag.recovery import storage_problem
+from curiosity_bag.run_metadata import decode_run_info
+
+
+def _reindex_hint(bag_dir):
+    return f'`ros2 run curiosity_bag reindex {bag_dir}` recovers what it can'
+
+
+class RunBag:
+    """One run's bag folder, checked at construction."""
+
+    def __init__(self, bag_dir):
+        self.path = pathlib.Path(bag_dir)
+        if not self.path.is_dir():
+            raise BagError(f'{self.path}: is not a folder (expected a bag folder, '
+                           'bags/<run-id>)')
+        meta_path = self.path / 'metadata.yaml'
+        if not meta_path.is_file():
+            raise BagError(f'{meta_path}: is missing; {_reindex_hint(self.path)}')
+        try:
+            document = yaml.safe_load(meta_path.read_text(encoding='utf-8'))
+            info = document['rosbag2_bagfile_information']
+            files = list(info.get('relative_file_paths') or [])
+            custom_data = info.get('custom_data') or {}
+        except (yaml.YAMLError, UnicodeDecodeError, KeyError, TypeError,
+                AttributeError) as error:
+            raise BagError(f'{meta_path}: is not rosbag2 metadata ({type(error).__name__}: '
+                           f'{error})') from None
+        try:
+            self.info = decode_run_info(custom_data, str(meta_path))
+        except ValueError as error:
+            raise BagError(str(error)) from None
+        if not files:
+            raise BagError(f'{meta_path}: lists no storage file (the recorder was stopped '
+                           f'before its first split); {_reindex_hint(self.path)}')
+        for name in files:
+            problem = storage_problem(self.path / name)
+            if problem:
+                raise BagError(f'{self.path / name}: {problem}; {_reindex_hint(self.path)}')
+        self.run_id = self.info['run_id'] or self.path.name
+        self._store = None
+
+    def _reader(self):
+        try:
+            reader = Reader(self.path)
+            reader.open()
+        except ReaderError as error:
+            raise BagError(f'{self.path}: cannot be read ({error}); '
+                           f'{_reindex_hint(self.path)}') from None
+        return reader
+
+    def messages(self, topics):
+        """Yield (topic, log time ns, deserialized message) of the given topics, in time order."""
+        reader = self._reader()
+        try:
+            if self._store is None:
+                self._store = typestore_from_bag(reader.connections,
+                                                 get_typestore(Stores.ROS2_JAZZY))
+            wanted = [c for c in reader.connections if c.topic in topics]
+            for connection, stamp, data in reader.messages(connections=wanted):
+                try:
+                    message = self._store.deserialize_cdr(data, connection.msgtype)
+                except Exception as error:  # noqa: B902 - rosbags raises several kinds
+                    raise BagError(f'{self.path}: a {connection.topic} message at {stamp} ns '
+                                   f'cannot be decoded ({error})') from None
+                yield connection.topic, stamp, message
+        except ReaderError as error:
+            raise BagError(f'{self.path}: cannot be read ({error}); '
+                           f'{_reindex_hint(self.path)}') from None
+        finally:
+            reader.close()
+
+    def turns(self):
+        """Return the recorded Turn messages, by index (a duplicate index is kept once)."""
+        by_index = {}
+        for _, _, turn in self.messages({TURN_TOPIC}):
+            by_index.setdefault(int(turn.index), turn)
+        return [by_index[i] for i in sorted(by_index)]
+
+    def trees(self):
+        """Return the recorded InterestTree snapshots, in the order they were recorded."""
+        return [tree for _, _, tree in self.messages({TREE_TOPIC})]
+
+    def parent(self):
+        """Return the bag of the run this one resumed (None for a fresh run)."""
+        parent_id = self.info.get('parent_run_id') or ''
+        if not parent_id:
+            return None
+        candidates = [self.path.parent / parent_id]
+        if self.info.get('parent_path'):
+            candidates.append(pathlib.Path(self.info['parent_path']))
+        for candidate in candidates:
+            if (candidate / 'metadata.yaml').is_file():
+                return RunBag(candidate)
+        raise BagError(f'{self.path}: its parent run {parent_id} is not found (looked in '
+                       + ', '.join(str(c) for c in candidates) + ')')
+
+
+def lineage(bag_dir):
+    """Return [RunBag] from the first run of a chain of resumes to bag_dir's."""
+    chain = [RunBag(bag_dir)]
+    seen = {chain[0].path.resolve()}
+    while True:
+        parent = chain[0].parent()
+        if parent is None:
+            return chain
+        if parent.path.resolve() in seen:
+            raise BagError(f'{parent.path}: its parents form a loop')
+        seen.add(parent.path.resolve())
+        chain.insert(0, parent)

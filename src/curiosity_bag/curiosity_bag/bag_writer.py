@@ -1,0 +1,239 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+A rosbag2 folder of split MCAP files in which every written message survives a SIGKILL.
+
+Layout (rosbag2's): bags/<run-id>/metadata.yaml (version 9) and <run-id>_<n>.mcap, n from 0.
+Each file is written by rosbags' Writer (version 9, MCAP storage) in a staging folder,
+bags/<run-id>/.writing/<run-id>_<n>/, and moved beside metadata.yaml when it is finished
+(closed, with its summary, and fsync'ed); metadata.yaml is rewritten (atomically) at the open, at
+each split and at the close, so it always describes the finished files.
+
+Crash safety: rosbags buffers a chunk of up to 1 MiB in memory; we close the chunk after every
+message and flush the file, so a message is in the kernel's page cache when write() returns and
+a SIGKILL of the process loses none of it. The unfinished file then lacks its summary:
+`curiosity_bag.recovery.reindex` rewrites it from the records it can read and rebuilds
+metadata.yaml. (Closing the chunk uses rosbags' McapWriter.close_chunk and its file object,
+which are not public API: pinned by rosbags 0.11.x; the tests read the files back.)
+"""
+
+import os
+import pathlib
+import shutil
+import struct
+
+from rosbags.rosbag2 import StoragePlugin, Writer
+import yaml
+
+STAGING = '.writing'
+
+
+def file_stem(run_id, number):
+    """Return the stem of a bag's n-th storage file, as rosbag2 names it."""
+    return f'{run_id}_{number}'
+
+
+def merge_metadata(files, custom_data, topics):
+    """
+    Return the metadata.yaml document of a bag made of finished storage files.
+
+    files: per-file dicts {'path', 'start_ns', 'end_ns', 'counts': {topic: n}}, in order.
+    topics: {topic: {'type', 'offered_qos_profiles', 'type_description_hash'}}, every topic of
+    the bag (also those without messages), serialization_format cdr.
+    """
+    starts = [f['start_ns'] for f in files if sum(f['counts'].values())]
+    ends = [f['end_ns'] for f in files if sum(f['counts'].values())]
+    start = min(starts) if starts else 0
+    end = max(ends) if ends else 0
+    totals = {name: sum(f['counts'].get(name, 0) for f in files) for name in topics}
+    info = {
+        'version': 9,
+        'storage_identifier': 'mcap',
+        'duration': {'nanoseconds': max(0, end - start)},
+        'starting_time': {'nanoseconds_since_epoch': start},
+        'message_count': sum(totals.values()),
+        'topics_with_message_count': [{
+            'topic_metadata': {
+                'name': name,
+                'type': meta['type'],
+                'serialization_format': 'cdr',
+                'offered_qos_profiles': meta['offered_qos_profiles'],
+                'type_description_hash': meta['type_description_hash'],
+            },
+            'message_count': totals[name],
+        } for name, meta in topics.items()],
+        'compression_format': '',
+        'compression_mode': '',
+        'relative_file_paths': [f['path'] for f in files],
+        'files': [{
+            'path': f['path'],
+            'starting_time': {'nanoseconds_since_epoch': f['start_ns']},
+            'duration': {'nanoseconds': max(0, f['end_ns'] - f['start_ns'])},
+            'message_count': sum(f['counts'].values()),
+        } for f in files],
+        'custom_data': dict(custom_data) or None,
+        'ros_distro': 'rosbags',
+    }
+    return {'rosbag2_bagfile_information': info}
+
+
+def write_metadata(bag_dir, document):
+    """Write metadata.yaml atomically (a reader never sees half a file)."""
+    path = pathlib.Path(bag_dir) / 'metadata.yaml'
+    tmp = path.with_suffix('.yaml.tmp')
+    with open(tmp, 'w', encoding='utf-8') as out:
+        yaml.safe_dump(document, out, sort_keys=False)
+        out.flush()
+        os.fsync(out.fileno())
+    os.replace(tmp, path)
+
+
+def header_stamp_ns(data):
+    """Return the header stamp (ns) of a CDR message whose first field is a std_msgs/Header."""
+    # Bytes 0-3: the CDR encapsulation (byte 1 odd: little endian); then sec int32, nanosec
+    # uint32. Reading them directly costs nothing beside deserialising a 230 KB frame.
+    if len(data) < 12:
+        return None
+    sec, nanosec = struct.unpack_from('<iI' if data[1] & 1 else '>iI', data, 4)
+    return sec * 1_000_000_000 + nanosec
+
+
+class BagWriter:
+    """
+    Writes serialized messages of fixed topics into a split rosbag2 MCAP folder.
+
+    topics: {topic: (msgtype, [rosbags Qos])}; typestore: a rosbags Typestore that knows every
+    msgtype. A file is finished once it holds `split_turns` messages on `turn_topic` (0: never)
+    and a message of a later turn arrives, or once it holds `split_bytes` bytes (0: never), as
+    rosbag2's --max-bag-size. "Later" is read from the messages' own header stamps: a turn's
+    frame, observation and Turn share its stamp and its tree snapshot is stamped after it, but
+    they travel on four topics and may arrive in any order (a 230 KB frame often comes after
+    the small tree). So a turn's messages share a file however late its frame comes, and the
+    next turn's first message on one of those topics (`turn_data_topics`, `turn_topic`,
+    `tree_topic`) opens the next file: messages after the last turn stay in the last file.
+    """
+
+    def __init__(self, bag_dir, run_id, topics, typestore, custom_data=None, *,
+                 turn_topic='/curiosity/turn', tree_topic='/curiosity/interest_tree',
+                 turn_data_topics=('/curiosity/frame', '/curiosity/observation'),
+                 split_turns=100, split_bytes=0):
+        self.bag_dir = pathlib.Path(bag_dir)
+        self.run_id = run_id
+        self.typestore = typestore
+        self.custom_data = {str(k): str(v) for k, v in (custom_data or {}).items()}
+        self.turn_topic = turn_topic
+        self.tree_topic = tree_topic
+        # Only a turn's own messages open the next file; the rest (ground truth of stream
+        # frames, the lexicon) goes into the file being written.
+        self.turn_data_topics = frozenset(turn_data_topics) | {turn_topic, tree_topic}
+        self.split_turns = split_turns
+        self.split_bytes = split_bytes
+        self.topics = {}
+        for topic, (msgtype, qos) in topics.items():
+            msgdef, _ = typestore.generate_msgdef(msgtype, ros_version=2)
+            fields = typestore.fielddefs[msgtype][1]
+            stamped = bool(fields) and fields[0][0] == 'header'
+            self.topics[topic] = {'type': msgtype, 'qos': list(qos), 'msgdef': msgdef,
+                                  'hash': typestore.hash_rihs01(msgtype), 'stamped': stamped}
+        self.finished = []            # per-file records for merge_metadata
+        self.counts = {topic: 0 for topic in self.topics}
+        self._writer = None
+        self._connections = {}
+        self._file = None             # the record of the file being written
+        self._number = 0
+        if self.bag_dir.exists():
+            raise FileExistsError(f'{self.bag_dir} exists already; a bag is never overwritten')
+        self.bag_dir.mkdir(parents=True)
+        self._write_metadata()
+
+    @property
+    def message_count(self):
+        """Return the number of messages written so far."""
+        return sum(self.counts.values())
+
+    def _topic_metadata(self):
+        from rosbags.rosbag2.metadata import dump_qos_v9
+        return {topic: {'type': meta['type'],
+                        'offered_qos_profiles': dump_qos_v9(meta['qos']),
+                        'type_description_hash': meta['hash']}
+                for topic, meta in self.topics.items()}
+
+    def _write_metadata(self):
+        write_metadata(self.bag_dir, merge_metadata(self.finished, self.custom_data,
+                                                    self._topic_metadata()))
+
+    def _open_file(self):
+        stem = file_stem(self.run_id, self._number)
+        self._number += 1
+        writer = Writer(self.bag_dir / STAGING / stem, version=9,
+                        storage_plugin=StoragePlugin.MCAP)
+        for key, value in self.custom_data.items():
+            writer.set_custom_data(key, value)
+        writer.open()
+        self._connections = {
+            topic: writer.add_connection(topic, meta['type'], msgdef=meta['msgdef'],
+                                         rihs01=meta['hash'], offered_qos_profiles=meta['qos'])
+            for topic, meta in self.topics.items()}
+        self._writer = writer
+        self._file = {'path': f'{stem}.mcap', 'start_ns': 2**63 - 1, 'end_ns': 0,
+                      'counts': {}, 'turns': 0, 'last_turn_ns': -1, 'snapshot_after_it': False}
+
+    def write(self, topic, timestamp_ns, data):
+        """Write one serialized (CDR) message; it is on disk when this returns."""
+        if topic not in self.topics:
+            raise KeyError(f"topic '{topic}' is not one of the bag's: {sorted(self.topics)}")
+        stamp = header_stamp_ns(data) if self.topics[topic]['stamped'] else None
+        if self._split_due() and self._starts_a_later_turn(topic, stamp):
+            self.split()
+        if self._writer is None:
+            self._open_file()
+        self._writer.write(self._connections[topic], timestamp_ns, data)
+        storage = self._writer.storage
+        storage.close_chunk()
+        storage.bio.flush()
+        record = self._file
+        record['start_ns'] = min(record['start_ns'], timestamp_ns)
+        record['end_ns'] = max(record['end_ns'], timestamp_ns)
+        record['counts'][topic] = record['counts'].get(topic, 0) + 1
+        self.counts[topic] += 1
+        if topic == self.turn_topic:
+            record['turns'] += 1
+        if stamp is not None and topic == self.turn_topic and stamp > record['last_turn_ns']:
+            record['last_turn_ns'], record['snapshot_after_it'] = stamp, False
+        elif stamp is not None and topic == self.tree_topic and stamp > record['last_turn_ns']:
+            record['snapshot_after_it'] = True
+        if self.split_bytes and storage.bio.tell() >= self.split_bytes:
+            self.split()
+
+    def _starts_a_later_turn(self, topic, stamp):
+        # Stamped after the file's last turn: its snapshot (stamped after it) if none came yet,
+        # else the next turn's frame, observation, Turn or snapshot.
+        if topic not in self.turn_data_topics or stamp is None \
+                or stamp <= self._file['last_turn_ns']:
+            return False
+        return topic != self.tree_topic or self._file['snapshot_after_it']
+
+    def _split_due(self):
+        return bool(self._file and self.split_turns
+                    and self._file['turns'] >= self.split_turns)
+
+    def split(self):
+        """Finish the file being written (if any); the next message starts a new one."""
+        if self._writer is None:
+            return
+        writer, record = self._writer, self._file
+        self._writer, self._file = None, None
+        staging = writer.path
+        writer.close()
+        source = staging / record['path']
+        with open(source, 'rb') as handle:
+            os.fsync(handle.fileno())
+        os.replace(source, self.bag_dir / record['path'])
+        shutil.rmtree(staging, ignore_errors=True)
+        self.finished.append(record)
+        self._write_metadata()
+
+    def close(self):
+        """Finish the last file and write the final metadata.yaml."""
+        self.split()
+        shutil.rmtree(self.bag_dir / STAGING, ignore_errors=True)
+        self._write_metadata()

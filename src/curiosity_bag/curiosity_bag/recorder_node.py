@@ -1,0 +1,227 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+The `recorder` node: writes one run into a rosbag2 MCAP bag, bags/<run-id>/.
+
+It subscribes (raw CDR, QoS matching the publishers: curiosity_bag.bag_layout) to the run's
+identity, turns, interest-tree snapshots, per-turn observations and frames, the bridge's ground
+truth (every GroundTruth: the captured frames' and the live stream's; a turn pairs with its own
+through Turn.frame_index) and the grounding events, and writes each message as it arrives,
+stamped with its arrival time as rosbag2 does.
+
+The run's identity comes with it: the curiosity node latches a RunInfo on /curiosity/run_info
+(run id, preset, seed, parameters, parent run), so a recorder started long before the run or
+after its first turns names and describes the bag the same way, without asking anyone. The bag
+is opened when the RunInfo arrives (messages that come before are held and written first); its
+metadata.yaml custom_data (curiosity_bag.run_metadata) adds the recorder's parameters, package
+versions and git revision. One recorder process records one run.
+
+Crash safety comes from curiosity_bag.bag_writer (every message flushed, files split every
+`split_turns` turns or `split_bytes` bytes) and curiosity_bag.recovery (the reindex command).
+"""
+
+import datetime
+import json
+import pathlib
+import sys
+import time
+
+from curiosity_bag.bag_layout import bag_topics, curiosity_typestore, TOPICS
+from curiosity_bag.bag_writer import BagWriter
+from curiosity_bag.run_metadata import encode_run_info, git_revision, package_versions
+from curiosity_common.ros.node_main import run_node
+from curiosity_common.run_id import check_run_id, make_run_id
+from curiosity_common.topics import RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC
+from curiosity_msgs.msg import GroundTruth, InterestTree, Observation, RunInfo, Turn
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
+from sensor_msgs.msg import Image
+from std_msgs.msg import String
+
+MESSAGE_CLASSES = {'curiosity_msgs/msg/Turn': Turn,
+                   'curiosity_msgs/msg/InterestTree': InterestTree,
+                   'curiosity_msgs/msg/Observation': Observation,
+                   'curiosity_msgs/msg/GroundTruth': GroundTruth,
+                   'curiosity_msgs/msg/RunInfo': RunInfo, 'sensor_msgs/msg/Image': Image,
+                   'std_msgs/msg/String': String}
+
+
+def _qos(depth, transient_local):
+    # A deep queue whatever the publisher's depth: a latched topic still gives a late joiner
+    # only what the publisher kept, and a burst never overflows the recorder.
+    return QoSProfile(depth=max(depth, 1000), reliability=ReliabilityPolicy.RELIABLE,
+                      history=HistoryPolicy.KEEP_LAST,
+                      durability=(DurabilityPolicy.TRANSIENT_LOCAL if transient_local
+                                  else DurabilityPolicy.VOLATILE))
+
+
+def run_description(run, recorder_parameters):
+    """Return the run-info dict of a RunInfo message (None: unknown), for the bag's metadata."""
+    info = {'preset': 'unknown', 'seed': 0, 'parameters': {}, 'turns_requested': '',
+            'parent_run_id': '', 'parent_path': '', 'messages_version': '',
+            'started': datetime.datetime.now(datetime.timezone.utc).isoformat(
+                timespec='seconds')}
+    if run is not None:
+        try:
+            parameters = json.loads(run.parameters_json) if run.parameters_json else {}
+        except json.JSONDecodeError:
+            parameters = {'unreadable': run.parameters_json}
+        started = datetime.datetime.fromtimestamp(
+            run.header.stamp.sec + run.header.stamp.nanosec * 1e-9, datetime.timezone.utc)
+        info.update(run_id=run.run_id, preset=run.preset, seed=int(run.seed),
+                    parameters=parameters, turns_requested=int(run.turns_requested),
+                    parent_run_id=run.parent_run_id, parent_path=run.parent_path,
+                    messages_version=int(run.messages_version),
+                    started=started.isoformat(timespec='seconds'))
+    info.update(recorder=dict(recorder_parameters), versions=package_versions(),
+                git_revision=git_revision())
+    return info
+
+
+class RecorderNode(Node):
+    """Records the run's topics into bags/<run-id>/."""
+
+    def __init__(self):
+        super().__init__('recorder')
+        specs = [
+            ('bag_root', 'bags', 'folder that holds one rosbag2 folder per run', {}),
+            ('run_id', '', "name of the run's bag folder; '' = the run id of the run's RunInfo "
+             '(<UTC time>_<preset>_s<seed>)', {}),
+            ('split_turns', 100, 'start a new storage file after this many turns (0: never)',
+             {'integer_range': [IntegerRange(from_value=0, to_value=10**7, step=1)]}),
+            ('split_bytes', 0, 'start a new storage file once one holds this many bytes '
+             '(0: never), like ros2 bag record --max-bag-size',
+             {'integer_range': [IntegerRange(from_value=0, to_value=2**62, step=1)]}),
+            ('log_every_s', 5.0, 'seconds between two interest-tree log lines (the first is '
+             'always logged)',
+             {'floating_point_range': [FloatingPointRange(from_value=0.0, to_value=3600.0)]}),
+        ]
+        for name, default, description, extra in specs:
+            self.declare_parameter(name, default, ParameterDescriptor(
+                description=description, read_only=True, **extra))
+        self.p = {name: self.get_parameter(name).value for name, *_ in specs}
+        if self.p['run_id']:
+            check_run_id(self.p['run_id'])
+        self.turns = 0
+        self.snapshots = 0
+        self.writer = None
+        self.failed = None               # why writing stopped, if it did
+        self.run = None                  # the run's RunInfo, once it came
+        self._held = []                  # (topic, stamp ns, data) before the bag is open
+        self._last_log = None
+        self._subscriptions = [
+            self.create_subscription(MESSAGE_CLASSES[msgtype], topic,
+                                     lambda data, t=topic: self._on_message(t, data),
+                                     _qos(*profile), raw=True)
+            for topic, (msgtype, profile) in TOPICS.items()]
+        self.get_logger().info(
+            f"recorder up; recording {', '.join(TOPICS)} into {self.p['bag_root']}/<run-id> "
+            f'once the run tells its identity on {RUN_INFO_TOPIC}')
+
+    def _open(self):
+        info = run_description(self.run, self.p)
+        if self.run is None:
+            info['seed'] = self._held_seed()
+        root = pathlib.Path(self.p['bag_root'])
+        run_id = (self.p['run_id'] or info.get('run_id')
+                  or make_run_id(info['preset'], info['seed']))
+        candidate, n = run_id, 1
+        while (root / candidate).exists():
+            candidate, n = f'{run_id}-{n}', n + 1
+        info['run_id'] = candidate
+        try:
+            self.writer = BagWriter(root / candidate, candidate, bag_topics(),
+                                    curiosity_typestore(), encode_run_info(info),
+                                    split_turns=self.p['split_turns'],
+                                    split_bytes=self.p['split_bytes'])
+        except (OSError, LookupError, ValueError) as error:
+            self._fail(f'cannot create the bag {root / candidate}: {error}')
+            return
+        parent = f", resuming {info['parent_run_id']}" if info['parent_run_id'] else ''
+        self.get_logger().info(
+            f"recording run {candidate} (preset '{info['preset']}', seed {info['seed']}"
+            f"{parent}) into {root / candidate}; {len(self._held)} messages held so far")
+        held, self._held = self._held, []
+        for topic, stamp, data in held:
+            self._write(topic, stamp, data)
+
+    # -- messages -----------------------------------------------------------------------------
+
+    def _fail(self, reason):
+        self.failed = reason
+        self.get_logger().error(f'recording stopped: {reason}')
+
+    def _write(self, topic, stamp, data):
+        if self.failed:
+            return
+        try:
+            self.writer.write(topic, stamp, data)
+        except OSError as error:
+            self._fail(f'writing {topic} to {self.writer.bag_dir}: {error}')
+
+    def _on_message(self, topic, data):
+        stamp = self.get_clock().now().nanoseconds
+        if topic == TURN_TOPIC:
+            self.turns += 1
+        elif topic == TREE_TOPIC:
+            self.snapshots += 1
+            self._log_tree(data)
+        elif topic == RUN_INFO_TOPIC:
+            self._on_run_info(deserialize_message(data, RunInfo))
+        if self.writer is None:
+            self._held.append((topic, stamp, data))
+            if self.run is not None and not self.failed:
+                self._open()
+        else:
+            self._write(topic, stamp, data)
+
+    def _held_seed(self):
+        for topic, _, data in self._held:
+            if topic == TURN_TOPIC:
+                return int(deserialize_message(data, Turn).seed)
+        return 0
+
+    def _on_run_info(self, run):
+        if self.run is None:
+            self.run = run
+        elif run.run_id != self.run.run_id:
+            self.get_logger().warning(
+                f'run {run.run_id} started while recording {self.run.run_id}: one recorder '
+                'records one run; start another recorder for it')
+
+    def _log_tree(self, data):
+        now = time.monotonic()
+        if self._last_log is not None and now - self._last_log < self.p['log_every_s']:
+            return
+        self._last_log = now
+        tree = deserialize_message(data, InterestTree)
+        leaves = sum(1 for region in tree.regions if region.is_leaf)
+        self.get_logger().info(f'interest tree at turn {tree.turn_index}: '
+                               f'{len(tree.regions)} regions, {leaves} categories')
+
+    def finish(self):
+        """Write what is held, close the bag; return a one-line account."""
+        if self.writer is None and self._held and not self.failed:
+            self.get_logger().warning(
+                f'no RunInfo came on {RUN_INFO_TOPIC}: the bag records the run without its '
+                "preset and parameters (was the curiosity node started?)")
+            self._open()
+        if self.writer is None:
+            return f'{self.turns} turns, {self.snapshots} snapshots, no bag written'
+        try:
+            self.writer.close()
+        except OSError as error:
+            self._fail(f'closing {self.writer.bag_dir}: {error}')
+        counts = self.writer.counts.get(TURN_TOPIC, 0)
+        return (f'{self.turns} turns, {self.snapshots} snapshots; {counts} turns in '
+                f'{self.writer.bag_dir}')
+
+
+def main(args=None):
+    """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
+    return run_node('recorder', RecorderNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,165 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+The plan of one experiment run, pure: which processes, with which arguments, where the logs go.
+
+An experiment is the node graph of the paper on the simulator, each node its own `ros2 run`
+process: bridge (sim), perception (the preset's back-ends, or the defaults when the local
+checkpoints they need are not given), curiosity (the preset's params file + seed + turns),
+recorder and wac. The run's id ('<UTC time>_<preset>_s<seed>') is decided here and given to the
+curiosity node, which tells it to the recorder (RunInfo), so the bag folder is known in advance.
+Perception per preset (the paper's set-ups; the algorithm side of a preset is
+curiosity_core.presets):
+
+| preset      | paper's perception | here without checkpoints        |
+|-------------|--------------------|---------------------------------|
+| baseline    | YOLO presence      | threshold detector, presence    |
+| experiment1 | YOLO + CLIP+       | threshold detector, efficientnet |
+| experiment2 | YOLO + CLIP+       | threshold detector, efficientnet |
+| experiment3 | SAM + DINOv2       | threshold detector, efficientnet |
+"""
+
+from dataclasses import dataclass, field
+import os
+import pathlib
+
+from curiosity_bag.bag_layout import TOPICS
+from curiosity_common.run_id import make_run_id
+from curiosity_core.presets import PRESET_NAMES
+
+# The recorder's contract: the topics every run bag holds.
+BAG_TOPICS = tuple(TOPICS)
+RECORDERS = ('node', 'bag')
+# Domains the runner picks from when none is given: clear of 0 (users' default) and of the
+# tests' 100-199; Fast DDS accepts up to 232.
+DOMAIN_BASE, DOMAIN_SPAN = 200, 32
+
+
+@dataclass
+class Checkpoints:
+    """Local model files; empty = not available (nothing is downloaded)."""
+
+    clip_model: str = ''
+    sam_checkpoint: str = ''
+    dinov2_model: str = ''
+    yolo_cfg: str = ''
+    yolo_weights: str = ''
+
+
+@dataclass
+class Plan:
+    """Everything needed to start one run."""
+
+    preset: str
+    seed: int
+    turns: int
+    run_id: str
+    out: pathlib.Path
+    params_file: str
+    perception: dict                              # perception parameters
+    notes: list = field(default_factory=list)     # fallbacks, said in the output and report
+    recorder: str = 'node'
+
+    @property
+    def bag(self):
+        """Return the run's bag folder (the recorder writes it)."""
+        return self.out / self.run_id
+
+    @property
+    def logs(self):
+        """Return the folder of the process logs while the run goes (moved into the bag)."""
+        return self.out / f'{self.run_id}.logs'
+
+
+def perception_for(preset, checkpoints, embedder=''):
+    """
+    Return (perception parameters, notes) for a preset given the local checkpoints.
+
+    embedder: an explicit embedder that overrides the preset's (e.g. 'presence' for speed).
+    """
+    c, notes = checkpoints, []
+    params = dict(detector='threshold', embedder='efficientnet')
+    if c.yolo_cfg and c.yolo_weights and preset != 'experiment3':
+        params.update(detector='yolo', yolo_cfg=c.yolo_cfg, yolo_weights=c.yolo_weights)
+    elif preset != 'experiment3':
+        notes.append("The paper's YOLO detector needs local darknet files (--yolo-cfg, "
+                     "--yolo-weights): perception runs the 'threshold' detector instead.")
+    if preset == 'baseline':
+        params['embedder'] = 'presence'
+    elif preset in ('experiment1', 'experiment2'):
+        if c.clip_model:
+            params.update(embedder='clip', clip_model=c.clip_model)
+        else:
+            notes.append('CLIP+ needs a local CLIP checkpoint (--clip-model): perception runs '
+                         "its default embedder 'efficientnet' instead.")
+    elif preset == 'experiment3':
+        if c.sam_checkpoint:
+            params.update(detector='sam', sam_checkpoint=c.sam_checkpoint)
+        else:
+            notes.append('SAM needs a local checkpoint (--sam-checkpoint): perception runs its '
+                         "default detector 'threshold' instead.")
+        if c.dinov2_model:
+            params.update(embedder='dinov2', dinov2_model=c.dinov2_model)
+        else:
+            notes.append('DINOv2 needs a local checkpoint (--dinov2-model): perception runs its '
+                         "default embedder 'efficientnet' instead.")
+    if embedder and embedder != params['embedder']:
+        notes = [n for n in notes if 'embedder' not in n]
+        notes.append(f"Embedder '{embedder}' asked for (--embedder) instead of the preset's "
+                     f"'{params['embedder']}'.")
+        params['embedder'] = embedder
+    return params, notes
+
+
+def unique_run_id(out, run_id):
+    """Return run_id, or run_id-<n> with the smallest n whose bag folder does not exist yet."""
+    candidate, n = run_id, 1
+    while (pathlib.Path(out) / candidate).exists() or \
+            (pathlib.Path(out) / f'{candidate}.logs').exists():
+        candidate, n = f'{run_id}-{n}', n + 1
+    return candidate
+
+
+def default_domain_id(pid=None):
+    """Return a ROS_DOMAIN_ID for a run of this process."""
+    return DOMAIN_BASE + (os.getpid() if pid is None else pid) % DOMAIN_SPAN
+
+
+def make_plan(preset, seed, turns, out, params_file, checkpoints=None, embedder='',
+              recorder='node', run_id=None):
+    """Return the Plan of one run; ValueError on a bad preset, seed or turn count."""
+    if preset not in PRESET_NAMES:
+        raise ValueError(f"preset '{preset}' is not one of {', '.join(PRESET_NAMES)}")
+    if seed < 0 or turns < 1:
+        raise ValueError(f'seed must be >= 0 and turns >= 1 (got seed {seed}, turns {turns})')
+    params, notes = perception_for(preset, checkpoints or Checkpoints(), embedder)
+    return Plan(preset=preset, seed=seed, turns=turns, out=pathlib.Path(out),
+                run_id=run_id or make_run_id(preset, seed), params_file=str(params_file),
+                perception=params, notes=notes, recorder=recorder)
+
+
+def _ros_args(params):
+    out = ['--ros-args']
+    for key, value in params.items():
+        if isinstance(value, bool):
+            value = str(value).lower()
+        out += ['-p', f'{key}:={value}']
+    return out
+
+
+def commands(plan):
+    """Return [(name, argv)] of the run's processes, in start order."""
+    if plan.recorder == 'bag':
+        recorder = ['ros2', 'bag', 'record', '-o', str(plan.bag), *BAG_TOPICS]
+    else:
+        recorder = ['ros2', 'run', 'curiosity_bag', 'recorder', *_ros_args(
+            dict(bag_root=str(plan.out)))]
+    return [
+        ('recorder', recorder),
+        ('wac', ['ros2', 'run', 'grounding', 'wac', *_ros_args(dict(seed=plan.seed))]),
+        ('bridge', ['ros2', 'run', 'cozmo_bridge', 'bridge',
+                    *_ros_args(dict(backend='sim', seed=plan.seed))]),
+        ('perception', ['ros2', 'run', 'perception', 'perception', *_ros_args(plan.perception)]),
+        ('curiosity', ['ros2', 'run', 'curiosity', 'curiosity', '--ros-args',
+                       '--params-file', plan.params_file, '-p', f'seed:={plan.seed}',
+                       '-p', f'turns:={plan.turns}', '-p', f'run_id:={plan.run_id}']),
+    ]

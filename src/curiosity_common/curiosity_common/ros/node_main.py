@@ -1,0 +1,62 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+One main() for every node of the graph: spin until Ctrl-C or SIGTERM, then stop cleanly.
+
+The signals only set a flag that the loop polls: rclpy's own handler raises KeyboardInterrupt
+wherever the main thread is, and inside a take it becomes a RuntimeError and exit code 1
+(ros/joint_state_publisher#117). A bad parameter stops the node at start-up with exit code 2 and
+one line naming it, never a traceback.
+
+A node class may define, each optional:
+    drain(executor)  runs after the stop request, while the context is still valid (e.g. the
+                     bridge lets a running motion abort and its result go out);
+    finish()         returns a one-line account for the shutdown line ('' for none).
+"""
+
+import signal
+import sys
+import threading
+
+import rclpy
+from rclpy.exceptions import ParameterException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.signals import SignalHandlerOptions
+
+START_UP_ERRORS = (ValueError, ParameterException)
+
+
+def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
+             executor_class=SingleThreadedExecutor, period_s=0.1):
+    """Create node_class(), spin it until asked to stop; return the process's exit code."""
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    asked_to_stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: asked_to_stop.set())
+    node = executor = None
+    try:
+        node = node_class()
+        executor = executor_class()
+        executor.add_node(node)
+        # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
+        while rclpy.ok() and not asked_to_stop.is_set():
+            executor.spin_once(timeout_sec=period_s)
+        if hasattr(node, 'drain'):
+            node.drain(executor)
+    except ExternalShutdownException:
+        pass
+    except errors as error:
+        print(f'{name}: {error}', file=sys.stderr)
+        return 2
+    finally:
+        summary = ''
+        if node is not None and hasattr(node, 'finish'):
+            summary = node.finish()
+        if executor is not None:
+            executor.shutdown(timeout_sec=5.0)
+        if node is not None:
+            node.destroy_node()
+            # The node is destroyed: log through the plain logger, not its rosout publisher.
+            rclpy.logging.get_logger(name).info(
+                f'{name} shutting down' + (f' ({summary})' if summary else ''))
+        rclpy.try_shutdown()
+    return 0

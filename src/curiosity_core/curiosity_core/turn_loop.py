@@ -1,0 +1,151 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+One action/perception turn of the IAC loop, with the world injected: no ROS here.
+
+    loop = TurnLoop(agent, seed, execute=..., perceive=..., retries=1)
+    record = loop.turn()          # a TurnRecord, failed or not; None when stopped mid-turn
+
+`execute(goal)` moves the robot and returns its motion result (anything with `frame` and
+`frame_index`; the node passes the ExecuteMotion result through). It raises NotAccepted when the
+bridge did not accept the goal in time, NoResult when the result did not come in time (after
+cancelling the goal), or TurnFailed for a rejection or an error. `perceive(frame)` returns the
+observation (anything with `sensory_vector`, `object_present`, `encoder_name`), raises NoAnswer
+on a time-out or TurnFailed on an error. A time-out is tried again `retries` times; then the
+turn is marked failed with the status of what ran out and the loop goes on. A malformed
+observation is STATUS_INVALID_OBSERVATION and never reaches the models.
+"""
+
+from dataclasses import dataclass
+import time
+
+from curiosity_common.status import (STATUS_INVALID_OBSERVATION, STATUS_MOTION_TIMEOUT,
+                                     STATUS_OK, STATUS_PERCEPTION_TIMEOUT)
+from curiosity_core.agent import InvalidObservation
+
+
+class TurnFailed(Exception):
+    """A turn could not be completed; carries the Turn status and a message."""
+
+    def __init__(self, status, message):
+        super().__init__(message)
+        self.status = status
+
+
+class NotAccepted(Exception):
+    """The motion goal was not accepted within the time allowed for an answer."""
+
+
+class NoResult(Exception):
+    """The motion's result did not come within the action's time-out."""
+
+
+class NoAnswer(Exception):
+    """Perception did not answer within its time-out."""
+
+
+@dataclass
+class TurnRecord:
+    """Everything a Turn message carries, in plain values, plus the world's raw answers."""
+
+    index: int
+    seed: int
+    goal: tuple
+    goal_was_random: bool
+    region_id: int
+    category_id: int
+    status: int = STATUS_OK
+    status_message: str = ''
+    predicted_vector: list = None      # None until the sensory dimension is known
+    observed_vector: list = None
+    object_present: bool = False
+    encoder_name: str = ''
+    competence: float = 0.0
+    learning_progress: float = 0.0
+    region_count: int = 0
+    motion_time_s: float = 0.0
+    perception_time_s: float = 0.0
+    model_time_s: float = 0.0
+    motion: object = None              # execute()'s result, when the motion succeeded
+    observation: object = None         # perceive()'s result, when perception answered
+
+
+class TurnLoop:
+    """Runs turns of an agent against injected execute and perceive callables."""
+
+    def __init__(self, agent, seed, execute, perceive, retries=1, action_timeout_s=60.0,
+                 service_timeout_s=10.0, stopping=lambda: False, clock=time.monotonic):
+        self.agent, self.seed = agent, seed
+        self._execute, self._perceive = execute, perceive
+        self.retries = retries
+        self.action_timeout_s, self.service_timeout_s = action_timeout_s, service_timeout_s
+        self.stopping, self.clock = stopping, clock
+        self.failed = 0
+
+    def turn(self):
+        """Run one turn; return its TurnRecord, or None when the loop was stopped inside it."""
+        started = self.clock()
+        proposal = self.agent.propose()
+        propose_time = self.clock() - started
+        record = TurnRecord(index=proposal.turn_index, seed=self.seed,
+                            goal=(float(proposal.goal[0]), float(proposal.goal[1])),
+                            goal_was_random=proposal.was_random, region_id=proposal.region_id,
+                            category_id=proposal.category_id)
+        if proposal.prediction is not None:
+            record.predicted_vector = proposal.prediction.tolist()
+        started = self.clock()
+        try:
+            record.motion = self.execute(proposal.goal)
+            record.motion_time_s = self.clock() - started
+            started = self.clock()
+            observation = record.observation = self.perceive(record.motion.frame)
+            record.perception_time_s = self.clock() - started
+            started = self.clock()
+            record.object_present = observation.object_present
+            record.encoder_name = observation.encoder_name
+            record.observed_vector = list(observation.sensory_vector)
+            try:
+                outcome = self.agent.observe(proposal, observation.sensory_vector)
+            except InvalidObservation as error:
+                raise TurnFailed(STATUS_INVALID_OBSERVATION, str(error)) from None
+            record.predicted_vector = outcome.prediction.tolist()
+            record.competence = outcome.competence
+            record.learning_progress = outcome.learning_progress
+            record.model_time_s = propose_time + self.clock() - started
+        except TurnFailed as failure:
+            if self.stopping():
+                return None
+            self.failed += 1
+            record.status, record.status_message = failure.status, str(failure)
+        record.region_count = len(self.agent.tree.leaves)
+        return record
+
+    def execute(self, goal):
+        """Run the motion of goal, again after a time-out; TurnFailed when every try fails."""
+        tries, unaccepted = self.retries + 1, 0
+        for _ in range(tries):
+            try:
+                return self._execute(goal)
+            except NotAccepted:
+                unaccepted += 1
+            except NoResult:
+                pass
+        # Say which wait ran out: the goal's acceptance (service time-out) or its result.
+        if unaccepted == tries:
+            reason = f'the bridge did not accept the goal within {self.service_timeout_s:g} s'
+        elif unaccepted:
+            reason = (f'no motion result within {self.action_timeout_s:g} s ({unaccepted} '
+                      f'goals not accepted within {self.service_timeout_s:g} s)')
+        else:
+            reason = f'no motion result within {self.action_timeout_s:g} s'
+        raise TurnFailed(STATUS_MOTION_TIMEOUT, f'{reason} ({tries} tries)')
+
+    def perceive(self, frame):
+        """Ask perception for frame's observation, again after a time-out."""
+        for _ in range(self.retries + 1):
+            try:
+                return self._perceive(frame)
+            except NoAnswer:
+                pass
+        raise TurnFailed(STATUS_PERCEPTION_TIMEOUT,
+                         f'no observation within {self.service_timeout_s:g} s '
+                         f'({self.retries + 1} tries)')

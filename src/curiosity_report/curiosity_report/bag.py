@@ -1,0 +1,197 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""
+One run's bag as the report's plain records: a thin conversion over curiosity_bag's RunBag.
+
+RunBag checks the folder (metadata, bag format version, storage files) and decodes the
+messages with the definitions stored in the bag; this module only flattens the topics the
+report reads (curiosity_common.topics: turns, interest-tree snapshots, ground truth, the WAC
+lexicon and evaluation) into TurnRecord / TruthRecord / Run. The run's parameters are
+RunBag.info, with run.yaml / experiment.yaml beside the bag merged over them.
+"""
+
+from dataclasses import dataclass, field
+import json
+import pathlib
+
+from curiosity_bag.bag_reader import RunBag
+from curiosity_bag.errors import BagError
+from curiosity_common.topics import (EVALUATION_TOPIC, GROUND_TRUTH_TOPIC, LEXICON_TOPIC,
+                                     TREE_TOPIC, TURN_TOPIC)
+import yaml
+
+# BagError stays importable from here: the experiment runner catches it by this name.
+__all__ = ('BagError', 'read_run', 'Run', 'TruthRecord', 'TurnRecord')
+
+SIDE_FILES = ('run.yaml', 'experiment.yaml')
+READ_TOPICS = (TURN_TOPIC, TREE_TOPIC, GROUND_TRUTH_TOPIC, EVALUATION_TOPIC, LEXICON_TOPIC)
+
+
+@dataclass
+class TurnRecord:
+    """One recorded Turn, flattened."""
+
+    index: int
+    goal: tuple                 # (rotation_deg, distance_mm) the interest model chose
+    executed: tuple             # what the robot reports it did
+    goal_was_random: bool
+    object_present: bool        # perception's verdict
+    competence: float
+    learning_progress: float
+    region_id: int
+    category_id: int
+    region_count: int
+    frame_index: int
+    capture_pose: tuple         # (x_mm, y_mm, heading_deg)
+    times: tuple                # (motion_time_s, perception_time_s, model_time_s)
+    status: int
+    stamp_s: float              # header stamp: when the turn completed
+    log_time_s: float           # when the recorder received it
+    encoder_name: str = ''
+    seed: int = 0
+
+
+@dataclass
+class TruthRecord:
+    """One recorded GroundTruth: the objects in view of one frame."""
+
+    frame_index: int
+    object_names: tuple
+    visible_fractions: tuple
+    image_area_fractions: tuple
+    pose: tuple                 # (x_mm, y_mm, heading_deg)
+    stamp_s: float
+    log_time_s: float
+
+
+@dataclass
+class Run:
+    """Everything the report needs from one bag."""
+
+    path: pathlib.Path
+    turns: list = field(default_factory=list)           # TurnRecord, by index
+    tree: object = None                                  # the last snapshot, as a dict
+    tree_count: int = 0
+    truths: list = field(default_factory=list)          # TruthRecord, in log order
+    evaluation: object = None                            # the last /grounding/evaluation JSON
+    lexicon: object = None                               # the last /grounding/lexicon JSON
+    topics: dict = field(default_factory=dict)          # topic -> (type, message count)
+    metadata: dict = field(default_factory=dict)        # RunBag.info + side files, merged
+    problems: list = field(default_factory=list)        # what could not be used, said
+
+    @property
+    def name(self):
+        """Return the run id: the bag folder's name."""
+        return self.path.resolve().name
+
+
+def _seconds(stamp):
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def _pose(pose):
+    return (float(pose.x_mm), float(pose.y_mm), float(pose.heading_deg))
+
+
+def _turn(msg, log_time_ns):
+    # getattr/hasattr: a bag keeps the Turn definition it was recorded with, older ones lack
+    # the frame index, the capture pose and the stage times.
+    return TurnRecord(
+        index=int(msg.index), goal=(float(msg.goal.rotation_deg), float(msg.goal.distance_mm)),
+        executed=(float(msg.executed.rotation_deg), float(msg.executed.distance_mm)),
+        goal_was_random=bool(msg.goal_was_random), object_present=bool(msg.object_present),
+        competence=float(msg.competence), learning_progress=float(msg.learning_progress),
+        region_id=int(msg.region_id), category_id=int(msg.category_id),
+        region_count=int(msg.region_count), frame_index=int(getattr(msg, 'frame_index', 0)),
+        capture_pose=_pose(msg.capture_pose) if hasattr(msg, 'capture_pose') else None,
+        times=tuple(float(getattr(msg, name, 0.0)) for name in
+                    ('motion_time_s', 'perception_time_s', 'model_time_s')),
+        status=int(msg.status), stamp_s=_seconds(msg.header.stamp),
+        log_time_s=log_time_ns * 1e-9, encoder_name=str(msg.encoder_name),
+        seed=int(msg.seed))
+
+
+def _truth(msg, log_time_ns):
+    return TruthRecord(
+        frame_index=int(msg.frame_index), object_names=tuple(msg.object_names),
+        visible_fractions=tuple(float(v) for v in msg.visible_fractions),
+        image_area_fractions=tuple(float(v) for v in msg.image_area_fractions),
+        pose=_pose(msg.pose), stamp_s=_seconds(msg.header.stamp),
+        log_time_s=log_time_ns * 1e-9)
+
+
+def _tree(msg):
+    regions = []
+    for r in msg.regions:
+        regions.append(dict(
+            id=int(r.id), parent_id=int(r.parent_id), depth=int(r.depth),
+            is_leaf=bool(r.is_leaf), category_id=int(r.category_id),
+            lower_bounds=[float(v) for v in r.lower_bounds],
+            upper_bounds=[float(v) for v in r.upper_bounds],
+            split_axis=int(r.split_axis), split_value=float(r.split_value),
+            point_count=int(r.point_count),
+            point_turn_indices=[int(v) for v in r.point_turn_indices],
+            learning_progress=float(r.learning_progress),
+            max_leaf_progress=float(r.max_leaf_progress)))
+    return dict(turn_index=int(msg.turn_index), split_rule=str(msg.split_rule),
+                max_points_per_region=int(msg.max_points_per_region),
+                axis_names=list(msg.axis_names), regions=regions)
+
+
+def _topic_counts(folder):
+    # The page's table of the bag's topics: metadata.yaml's counts (RunBag has checked the
+    # file), so the frames need not be read to be counted.
+    document = yaml.safe_load((folder / 'metadata.yaml').read_text(encoding='utf-8'))
+    topics = {}
+    for entry in document['rosbag2_bagfile_information'].get('topics_with_message_count') or []:
+        meta = entry.get('topic_metadata') or {}
+        kind, count = topics.get(meta.get('name'), (meta.get('type'), 0))
+        topics[meta.get('name')] = (kind, count + int(entry.get('message_count') or 0))
+    return topics
+
+
+def _side_metadata(folder, info):
+    merged = dict(info)
+    for name in SIDE_FILES:
+        path = folder / name
+        if path.is_file():
+            try:
+                loaded = yaml.safe_load(path.read_text())
+            except yaml.YAMLError as error:
+                merged[f'{name} error'] = str(error).splitlines()[0]
+                continue
+            if isinstance(loaded, dict):
+                merged.update(loaded)
+    return merged
+
+
+def _json(text, what, problems):
+    try:
+        return json.loads(text)
+    except ValueError as error:
+        problems.append(f'{what}: not JSON ({error})')
+        return None
+
+
+def read_run(path):
+    """Read the run bag at path (a rosbag2 folder); raise BagError when it cannot be read."""
+    bag = RunBag(path)
+    run = Run(path=bag.path, topics=_topic_counts(bag.path),
+              metadata=_side_metadata(bag.path, bag.info))
+    last_tree = None
+    for topic, log_time, msg in bag.messages(READ_TOPICS):
+        if topic == TURN_TOPIC:
+            run.turns.append(_turn(msg, log_time))
+        elif topic == TREE_TOPIC:
+            run.tree_count += 1
+            if last_tree is None or msg.turn_index >= last_tree.turn_index:
+                last_tree = msg
+        elif topic == GROUND_TRUTH_TOPIC:
+            run.truths.append(_truth(msg, log_time))
+        elif topic == EVALUATION_TOPIC:
+            run.evaluation = _json(msg.data, EVALUATION_TOPIC, run.problems)
+        else:
+            run.lexicon = _json(msg.data, LEXICON_TOPIC, run.problems)
+    if last_tree is not None:
+        run.tree = _tree(last_tree)
+    run.turns.sort(key=lambda t: t.index)
+    return run
