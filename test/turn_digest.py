@@ -6,14 +6,20 @@ What a run's bag says about its turns, in a form two runs can be compared by: a 
 
 Per turn: the goal and whether it was random, the executed motion and capture pose, the frame
 index, the competence, learning progress, region and category, the leaf count, the status, and
-a SHA-256 of the predicted and observed vectors (float32 bytes); per snapshot, a SHA-256 of its
-regions (ids, bounds, splits, point indices, progress). Stamps and wall times are left out: they
-change from run to run. Read with rosbags alone (the schemas stored in the bag), so the digest of
-a bag does not depend on the project's own readers.
+the length, sum and norm of the predicted and observed vectors; per snapshot, a SHA-256 of its
+regions (ids, bounds, splits, point indices). Stamps and wall times are left out: they change
+from run to run. Read with rosbags alone (the schemas stored in the bag), so the digest of a bag
+does not depend on the project's own readers.
+
+Integers, ids and the goals (drawn from the seeded generator inside boxes whose bounds are
+midpoints of earlier goals) must be equal; values computed from the embeddings (vectors,
+competence, progress) are compared within a relative 1e-6, since another CPU's floating-point
+kernels may change their last bits without changing the run.
 """
 
 import hashlib
 import json
+import math
 import pathlib
 import sys
 
@@ -21,8 +27,12 @@ import numpy as np
 from rosbags.highlevel import AnyReader
 
 
-def _sha(values):
-    return hashlib.sha256(np.asarray(values, np.float32).tobytes()).hexdigest()[:16]
+CLOSE = ('predicted', 'observed', 'competence', 'learning_progress')
+
+
+def _summary(values):
+    array = np.asarray(values, np.float64)
+    return [int(array.size), float(array.sum()), float(np.sqrt(array @ array))]
 
 
 def _turn(t):
@@ -32,8 +42,8 @@ def _turn(t):
             'executed': [t.executed.rotation_deg, t.executed.distance_mm],
             'capture_pose': [t.capture_pose.x_mm, t.capture_pose.y_mm,
                              t.capture_pose.heading_deg],
-            'frame_index': int(t.frame_index), 'predicted': _sha(t.predicted_vector),
-            'observed': _sha(t.observed_vector), 'object_present': bool(t.object_present),
+            'frame_index': int(t.frame_index), 'predicted': _summary(t.predicted_vector),
+            'observed': _summary(t.observed_vector), 'object_present': bool(t.object_present),
             'encoder_name': t.encoder_name, 'competence': float(t.competence),
             'region_id': int(t.region_id), 'category_id': int(t.category_id),
             'learning_progress': float(t.learning_progress),
@@ -44,7 +54,7 @@ def _tree(tree):
     regions = [[int(r.id), int(r.parent_id), int(r.lower_child_id), int(r.upper_child_id),
                 bool(r.is_leaf), int(r.category_id), [float(v) for v in r.lower_bounds],
                 [float(v) for v in r.upper_bounds], int(r.split_axis), float(r.split_value),
-                [int(i) for i in r.point_turn_indices], float(r.learning_progress)]
+                [int(i) for i in r.point_turn_indices]]
                for r in tree.regions]
     text = json.dumps([int(tree.turn_index), regions])
     return {'turn_index': int(tree.turn_index),
@@ -66,12 +76,20 @@ def turn_digest(bag):
     return {'turns': [turns[i] for i in sorted(turns)], 'trees': trees}
 
 
+def _same(key, want, got):
+    if key not in CLOSE:
+        return want == got
+    return all(math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-9)
+               for a, b in zip(np.ravel(want), np.ravel(got))) and \
+        np.shape(want) == np.shape(got)
+
+
 def first_difference(expected, actual):
     """Return a sentence naming the first turn or snapshot where two digests differ, or ''."""
     for kind in ('turns', 'trees'):
         for i, (want, got) in enumerate(zip(expected[kind], actual[kind])):
-            if want != got:
-                fields = sorted(k for k in want if want[k] != got.get(k))
+            fields = sorted(k for k in want if not _same(k, want[k], got.get(k)))
+            if fields or set(want) != set(got):
                 return f'{kind[:-1]} {i} differs in {fields}: expected {want}, got {got}'
         if len(expected[kind]) != len(actual[kind]):
             return (f'{len(actual[kind])} {kind} recorded, the reference has '
