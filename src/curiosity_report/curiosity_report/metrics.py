@@ -6,10 +6,11 @@ analyse(run) reduces a run once into a RunAnalysis: the metrics dict and everyth
 figures and the page draw (labels, leaves, bounds, view map, rolling shares).
 
 - Region/object alignment: each leaf of the last interest tree holds turns; each turn saw one
-  object or none (ground truth, curiosity_common.ground_truth.object_in_view). *Purity* = share of a leaf's turns showing its majority label,
-  averaged over leaves weighted by their turns; *AMI* = adjusted mutual information between
-  leaf and label (scikit-learn; 0 = chance, 1 = leaves are exactly the objects), which, unlike
-  purity, does not reward many small leaves.
+  object or none (ground truth, curiosity_common.ground_truth.object_in_view). *Purity* =
+  share of a leaf's turns showing its majority label, averaged over leaves weighted by their
+  turns; *AMI* = adjusted mutual information between leaf and label (scikit-learn; 0 =
+  chance, 1 = leaves are exactly the objects), which, unlike purity, does not reward many
+  small leaves.
 - Concentration on objects: share of turns that saw an object against the share of the motor
   space where an object is in view (the chance level of uniform sampling). The latter is
   estimated from the run's own ground truth: each cell of a 1 deg x 5 mm grid takes the label

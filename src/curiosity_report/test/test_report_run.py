@@ -4,12 +4,18 @@
 import json
 import re
 
-from curiosity_report.bag import BagError, installed_typestore, read_run
+from curiosity_bag.bag_layout import curiosity_typestore
+from curiosity_bag.errors import BagError
+from curiosity_bag.run_metadata import FORMAT_KEY, FORMAT_NAME
+from curiosity_bag.synthetic import info, stamp, write_bag
+from curiosity_common.ground_truth import NONE
+from curiosity_report import cli, figures, page
+from curiosity_report.bag import read_run, Run, TruthRecord, TurnRecord
 from curiosity_report.cli import main, write_comparison, write_report
+from curiosity_report.metrics import analyse
 import numpy as np
 import pytest
 from sklearn.metrics import adjusted_mutual_info_score
-from synthetic_bag import stamp, write_bag
 
 # Leaf 1 = rotation < 0: three turns see the elephant, one nothing (an object too small to
 # count). Leaf 2 = rotation >= 0: two see the cat, two nothing. Turn 8 failed.
@@ -73,15 +79,20 @@ def _messages(frame_indices=True, evaluation=True):
     return out
 
 
+def _run_info(**changes):
+    # A bag the project's reader accepts: the recorder's custom_data (bag format, run id, ...).
+    return dict(info(seed=3), **changes)
+
+
 @pytest.fixture(scope='module')
 def store():
-    return installed_typestore()
+    return curiosity_typestore()
 
 
 @pytest.fixture(params=[True, False], ids=['frame-index', 'pose'])
 def bag(request, store, tmp_path):
     return write_bag(tmp_path / 'run-1', store, _messages(frame_indices=request.param),
-                     custom_data={'preset': 'experiment2', 'seed': 3})
+                     custom_data=_run_info())
 
 
 def test_reads_the_bag(bag):
@@ -129,7 +140,8 @@ def test_page_links_every_figure(bag):
 
 
 def test_no_evaluation_is_said(store, tmp_path):
-    bag = write_bag(tmp_path / 'run-2', store, _messages(evaluation=False))
+    bag = write_bag(tmp_path / 'run-2', store, _messages(evaluation=False),
+                    custom_data=_run_info())
     page, m = write_report(bag)
     assert 'No WAC evaluation in this bag' in page.read_text()
     assert m['wac_exact_accuracy'] is None if 'wac_exact_accuracy' in m else True
@@ -138,7 +150,8 @@ def test_no_evaluation_is_said(store, tmp_path):
 def test_comparison(store, tmp_path):
     entries = []
     for preset in ('experiment1', 'experiment2'):
-        bag = write_bag(tmp_path / preset, store, _messages())
+        bag = write_bag(tmp_path / preset, store, _messages(),
+                        custom_data=_run_info(preset=preset))
         page, metrics = write_report(bag)
         entries.append((preset, preset, page, metrics))
     page = write_comparison(entries, tmp_path / 'comparison')
@@ -151,9 +164,105 @@ def test_comparison(store, tmp_path):
 def test_bad_bags_are_named(tmp_path, capsys):
     empty = tmp_path / 'empty'
     empty.mkdir()
-    with pytest.raises(BagError, match='no metadata.yaml'):
+    with pytest.raises(BagError, match='metadata.yaml: is missing'):
         read_run(empty)
     (empty / 'metadata.yaml').write_text('not: [a bag')
     assert main([str(empty), str(tmp_path / 'missing')]) == 2
     err = capsys.readouterr().err
-    assert 'cannot read the bag' in err and 'no such bag folder' in err
+    assert 'is not rosbag2 metadata' in err and 'missing: is not a folder' in err
+    assert 'Traceback' not in err
+
+
+def test_a_bag_of_another_project_is_refused_by_name(store, tmp_path, capsys):
+    # A plain rosbag2 folder with the same topics but no bag_format: RunBag's error, exit 2.
+    other = write_bag(tmp_path / 'other', store, _messages(), custom_data={'preset': 'x'})
+    with pytest.raises(BagError, match='not a Curious Cozmo run bag') as caught:
+        write_report(other)
+    assert str(other / 'metadata.yaml') in str(caught.value)
+    assert not (other / 'report').exists()
+    assert main([str(other)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f'report: {other / "metadata.yaml"}: not a Curious Cozmo run bag')
+    assert 'Traceback' not in err
+
+
+def test_a_bag_of_format_1_reads(store, tmp_path):
+    old = _run_info()
+    old[FORMAT_KEY] = f'{FORMAT_NAME}/1'
+    del old['messages_version']                 # format 1 had none
+    bag = write_bag(tmp_path / 'run-v1', store, _messages(), custom_data=old)
+    run = read_run(bag)
+    assert run.metadata['bag_format_version'] == 1 and run.metadata['messages_version'] == '1'
+    assert [t.index for t in run.turns] == list(range(9))
+    _, m = write_report(bag)
+    assert m['turns'] == 9 and m['paired_turns'] == 8
+
+
+def test_side_files_override_the_bag(store, tmp_path):
+    bag = write_bag(tmp_path / 'run-3', store, _messages(), custom_data=_run_info())
+    (bag / 'experiment.yaml').write_text('preset: baseline\nnotes: [from the runner]\n')
+    page_path, _ = write_report(bag)
+    assert json.loads((page_path.parent / 'metrics.json').read_text())['preset'] == 'baseline'
+    assert '> **Note.** from the runner' in page_path.read_text()
+    assert read_run(bag).topics['/curiosity/turn'] == ('curiosity_msgs/msg/Turn', 9)
+
+
+def test_one_analysis_feeds_the_table_the_figures_and_the_page(bag, monkeypatch):
+    calls, drawn, pages = [], [], []
+
+    def counted(run, *args, **kwargs):
+        calls.append(run)
+        return analyse(run, *args, **kwargs)
+
+    def page_spy(analysis, notes=()):
+        pages.append(analysis)
+        return page.run_page(analysis, notes)
+
+    monkeypatch.setattr(cli, 'analyse', counted)
+    monkeypatch.setattr(cli, 'run_page', page_spy)
+    for name in ('grid_plot', 'polar_plot', 'progress_plot', 'object_share_plot'):
+        def spy(analysis, path, _original=getattr(figures, name)):
+            drawn.append(analysis)
+            return _original(analysis, path)
+        monkeypatch.setattr(cli, name, spy)
+    _, metrics = write_report(bag)
+    assert len(calls) == 1 and len(drawn) == 4 and len(pages) == 1
+    analysis = pages[0]
+    assert all(a is analysis for a in drawn) and analysis.metrics is metrics
+    # What the figures draw is what the table counted.
+    assert len(analysis.labelled) == metrics['paired_turns']
+    assert np.mean(analysis.view_map[2] != NONE) == metrics['object_space_share']
+    assert analysis.truth_share[-1] == pytest.approx(
+        np.mean([analysis.labels[t.index] != NONE for t in analysis.labelled[-30:]]))
+
+
+def test_the_figures_and_the_page_compute_nothing_of_their_own():
+    # They draw a RunAnalysis: no reduction of metrics.py is reachable from them.
+    for module in (figures, page):
+        for name in ('leaves', 'motor_bounds', 'rolling_share', 'view_map', 'turn_labels',
+                     'leaf_alignment', 'analyse', 'pair_truths'):
+            assert not hasattr(module, name), f'{module.__name__} has {name}'
+
+
+def _record(index, names, areas, frame):
+    turn = TurnRecord(index=index, goal=(10.0 * index, 0.0), executed=(10.0 * index, 0.0),
+                      goal_was_random=False, object_present=True, competence=0.5,
+                      learning_progress=0.0, region_id=0, category_id=0, region_count=1,
+                      frame_index=frame, capture_pose=None, times=(0.0, 0.0, 0.0), status=0,
+                      stamp_s=float(index), log_time_s=float(index))
+    truth = TruthRecord(frame_index=frame, object_names=names, visible_fractions=(1.0,) * 2,
+                        image_area_fractions=areas, pose=(0.0, 0.0, 0.0), stamp_s=float(index),
+                        log_time_s=float(index) - 0.1)
+    return turn, truth
+
+
+def test_the_object_in_view_is_the_shared_rule(tmp_path):
+    # A tie goes to the name that sorts first, whatever the order of the message's lists; a
+    # GroundTruth whose lists disagree labels nothing and is said on the page.
+    records = [_record(0, ('zebra', 'apple'), (0.1, 0.1), 10),
+               _record(1, ('zebra', 'apple'), (0.001, 0.0015), 11),
+               _record(2, ('zebra', 'apple'), (0.3,), 12)]
+    run = Run(path=tmp_path, turns=[t for t, _ in records], truths=[t for _, t in records])
+    analysis = analyse(run)
+    assert analysis.labels == {0: 'apple', 1: NONE}
+    assert any('frame 12 (turn 2)' in note for note in analysis.notes)
