@@ -61,7 +61,7 @@ if [ "$relock" = 1 ]; then
 fi
 
 # --- 2. Dependencies, pinned by constraints.txt, installed group by group. --------------------
-SHIM="$WS/ros2cli"
+SHIM="$ROOT/tools/ros2cli"
 dep_hash="$(cat "$REQ" "$CON" "$SHIM/pyproject.toml" 2>/dev/null | sha256sum | cut -c1-16)"
 if [ "$(cat "$VENV/.deps-stamp" 2>/dev/null)" != "$dep_hash" ]; then
   t0=$SECONDS

@@ -21,6 +21,7 @@ from test_ros2cli import child_env
 from test_ros2cli import ros2
 from test_ros2cli import ros2_command
 from test_ros2cli import stop
+from test_ros2cli import Watched
 
 from curiosity_ros2cli.playclock import PlayClock
 
@@ -73,28 +74,35 @@ def bag(tmp_path_factory):
 
 
 class Listener:
-    """The listener child: lines '<monotonic> <topic> <value>' gathered on stop."""
+    """The listener child: lines '<monotonic> <topic> <value>', waited for and gathered."""
 
     def __init__(self, *topics, bag=None, env=None):
         """Start it and wait for its 'ready'."""
         cmd = [sys.executable, str(FIXTURES / 'listener.py'), *topics]
         if bag:
             cmd += ['--bag', str(bag)]
-        self.proc = subprocess.Popen(cmd, env=env or child_env(), text=True,
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-        line = self.proc.stdout.readline()
-        if line.strip() != 'ready':
-            out, err = stop(self.proc, signal.SIGTERM)
-            pytest.fail(f'listener did not start: {line}{out}{err}')
+        self.watched = Watched(cmd, env)
+        if not self.watched.wait_for(lambda out, _: out.startswith('ready\n')):
+            out, err = self.watched.stop(signal.SIGTERM)
+            pytest.fail(f'listener did not start: {out}{err}')
+
+    @staticmethod
+    def _parse(out):
+        got = {}
+        for line in out.splitlines()[1:]:  # after 'ready'
+            stamp, topic, value = line.split(' ', 2)
+            got.setdefault(topic, []).append((float(stamp), value))
+        return got
+
+    def wait_for(self, counts, timeout=15.0):
+        """Wait until each topic of counts has had at least its number of messages."""
+        return self.watched.wait_for(lambda out, _: all(
+            len(self._parse(out).get(topic, ())) >= n for topic, n in counts.items()), timeout)
 
     def finish(self):
         """Stop it; return {topic: [(time, value), ...]} and its stderr."""
-        out, err = stop(self.proc, signal.SIGTERM)
-        got = {}
-        for line in out.splitlines():
-            stamp, topic, value = line.split(' ', 2)
-            got.setdefault(topic, []).append((float(stamp), value))
-        return got, err
+        out, err = self.watched.stop(signal.SIGTERM)
+        return self._parse(out), err
 
 
 def _trigger(*services):
@@ -156,7 +164,7 @@ def test_rate_zero_is_refused_with_the_fast_flag_named(bag):
 def test_as_fast_as_possible_keeps_every_message_in_order(bag):
     listener = Listener(f'{CHAT}=std_msgs/msg/String')
     played = ros2('bag', 'play', bag, '--topics', CHAT, '--as-fast-as-possible')
-    time.sleep(0.3)
+    listener.wait_for({CHAT: N_CHAT})
     got, err = listener.finish()
     assert played.returncode == 0, played.stderr
     values = [v for _, v in got.get(CHAT, [])]
@@ -170,21 +178,25 @@ def test_start_paused_play_next_and_resume_through_services(bag):
     player = _player(bag, '--topics', SLOW, '--start-paused')
     try:
         assert _trigger('/rosbag2_player/is_paused') == {'/rosbag2_player/is_paused': 'True '}
-        time.sleep(0.5)  # paused: nothing may come, however long we wait
+        # The listener stamps with time.monotonic() too (one clock for every process).
+        asked_next = time.monotonic()
         replies = _trigger('/rosbag2_player/play_next', '/rosbag2_player/is_paused')
         assert replies['/rosbag2_player/play_next'].startswith('True')
         assert replies['/rosbag2_player/is_paused'].startswith('True')
-        time.sleep(0.6)  # still paused after play_next
+        assert listener.wait_for({SLOW: 1})
+        asked_resume = time.monotonic()
         assert _trigger('/rosbag2_player/resume')['/rosbag2_player/resume'].startswith('True')
         player.wait(timeout=15)
+        listener.wait_for({SLOW: 4})
     finally:
         out, err = stop(player)
         got, _ = listener.finish()
     assert player.returncode == 0, err
     stamps = [t for t, _ in got[SLOW]]
     assert [v for _, v in got[SLOW]] == [f'slow {i}' for i in range(4)]
-    # 'slow 0' came by play_next, the rest 250 ms apart after the resume (a process later).
-    assert stamps[1] - stamps[0] > 0.6
+    # Nothing came while paused: 'slow 0' came by play_next, the rest, 250 ms apart, only
+    # after the resume.
+    assert stamps[0] > asked_next and stamps[1] > asked_resume, (stamps, asked_next)
     assert 0.15 < stamps[3] - stamps[2] < 0.5
     assert 'Resuming play.' in err
 
@@ -192,7 +204,7 @@ def test_start_paused_play_next_and_resume_through_services(bag):
 def test_clock_publishes_the_playback_time(bag):
     listener = Listener('/clock=rosgraph_msgs/msg/Clock', f'{SLOW}=std_msgs/msg/String')
     played = ros2('bag', 'play', bag, '--topics', SLOW, '--clock', '20')
-    time.sleep(0.2)
+    listener.wait_for({SLOW: 4})
     got, err = listener.finish()
     assert played.returncode == 0, played.stderr
     ticks = got['/clock']
@@ -214,7 +226,7 @@ def test_unknown_types_play_from_the_bag_and_undefined_ones_are_skipped(tmp_path
     # listener shows they interoperate.
     env = child_env(CURIOSITY_ROS2_BAG_PLAY_FROM_SCHEMA='1')
     played = ros2('bag', 'play', bag, '--topics', BLOB, SLOW, BROKEN, '--rate', '4', env=env)
-    time.sleep(0.3)
+    listener.wait_for({BLOB: 5, SLOW: 4})
     got, err = listener.finish()
     assert played.returncode == 0, played.stderr
     assert 'Traceback' not in played.stderr

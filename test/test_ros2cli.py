@@ -1,6 +1,6 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The venv's `ros2` command (ros2_ws/ros2cli) across real process boundaries.
+The venv's `ros2` command (tools/ros2cli) across real process boundaries.
 
 A publisher process (ros2cli_fixtures/talker.py) runs per module; `ros2 topic/node/bag ...`
 run as subprocesses against it, on this test session's own ROS_DOMAIN_ID and on localhost.
@@ -9,18 +9,22 @@ late discovery reply costs 0.3 s instead of up to 3 s. Every child has a timeout
 by its pid.
 """
 
+import ast
 import contextlib
+import json
 import os
 import pathlib
 import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+SHIM = ROOT / 'tools' / 'ros2cli' / 'curiosity_ros2cli'
 FIXTURES = ROOT / 'test' / 'ros2cli_fixtures'
 TALKER = FIXTURES / 'talker.py'
 PROFILE = ROOT / 'ros2_ws' / 'fastdds_profile.xml'
@@ -85,6 +89,66 @@ def spawn(cmd, env=None):
             stop(proc, signal.SIGTERM, timeout=5)
 
 
+class Watched:
+    """A child whose stdout and stderr are read as they come, so a test can wait on them."""
+
+    def __init__(self, cmd, env=None):
+        """Start cmd; threads gather its output lines."""
+        self.proc = subprocess.Popen([str(c) for c in cmd], env=env or child_env(), text=True,
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        self._lines = {'out': [], 'err': []}
+        self._changed = threading.Condition()
+        self._open = 2
+        self._threads = [threading.Thread(target=self._pump, args=(stream, key), daemon=True)
+                         for key, stream in (('out', self.proc.stdout),
+                                             ('err', self.proc.stderr))]
+        for thread in self._threads:
+            thread.start()
+
+    def _pump(self, stream, key):
+        for line in stream:
+            with self._changed:
+                self._lines[key].append(line)
+                self._changed.notify_all()
+        with self._changed:
+            self._open -= 1
+            self._changed.notify_all()
+
+    def _texts(self):
+        return ''.join(self._lines['out']), ''.join(self._lines['err'])
+
+    def wait_for(self, predicate, timeout=RUN_TIMEOUT_S):
+        """Wait until predicate(stdout, stderr) holds, the output ends or timeout; return it."""
+        with self._changed:
+            self._changed.wait_for(lambda: predicate(*self._texts()) or not self._open, timeout)
+            return predicate(*self._texts())
+
+    def stop(self, sig=signal.SIGINT, timeout=10.0):
+        """Stop the child by its pid (signal, then kill); return its whole (stdout, stderr)."""
+        if self.proc.poll() is None:
+            self.proc.send_signal(sig)
+        try:
+            self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait(timeout=5)
+        for thread in self._threads:
+            thread.join(timeout=5)
+        with self._changed:
+            return self._texts()
+
+
+@contextlib.contextmanager
+def watch(cmd, env=None):
+    """Run a Watched child for the block; on leaving, make sure it is gone."""
+    watched = Watched(cmd, env)
+    try:
+        yield watched
+    finally:
+        if watched.proc.poll() is None:
+            watched.stop(signal.SIGTERM, timeout=5)
+
+
 @contextlib.contextmanager
 def fixture_process(script, *args, what=None):
     """Run a fixture script until the block ends; it must print 'ready' once it serves."""
@@ -124,6 +188,76 @@ def talker(_localhost_dds):
 
 
 # --- no graph needed -------------------------------------------------------------------------
+
+def project_packages():
+    """Name the Python packages of the project (src/): the shim may import none of them."""
+    names = {'cozmo_bridge', 'curiosity', 'curiosity_bag', 'curiosity_bringup',
+             'curiosity_common', 'curiosity_core', 'curiosity_msgs', 'curiosity_report',
+             'grounding', 'perception'}
+    names.update(p.parent.name for p in (ROOT / 'src').glob('*/package.xml'))
+    names.update(p.parent.name for p in (ROOT / 'src').glob('*/*/__init__.py'))
+    return names
+
+
+def shim_imports_of(modules_code):
+    """Run code in a fresh interpreter; return the project modules sys.modules then holds."""
+    code = (f'{modules_code}\nimport json, sys\n'
+            f'project = set(json.loads(sys.argv[1]))\n'
+            'print(json.dumps(sorted(m for m in sys.modules if m.split(".")[0] in project)))')
+    result = subprocess.run([sys.executable, '-c', code, json.dumps(sorted(project_packages()))],
+                            env=child_env(), capture_output=True, text=True,
+                            timeout=RUN_TIMEOUT_S)
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout.splitlines()[-1])
+
+
+def test_the_venv_runs_the_shim_from_tools():
+    import curiosity_ros2cli
+    assert pathlib.Path(curiosity_ros2cli.__file__).resolve().parent == SHIM
+    assert not (ROOT / 'ros2_ws' / 'ros2cli').exists()
+
+
+def test_the_shim_imports_nothing_of_the_project():
+    modules = sorted('curiosity_ros2cli.' + '.'.join(p.relative_to(SHIM).with_suffix('').parts)
+                     for p in SHIM.rglob('*.py') if p.name not in ('__init__.py', '__main__.py'))
+    assert 'curiosity_ros2cli.verbs.bag_reindex' in modules
+    code = ''.join(f'import {m}\n' for m in modules)
+    # Building the parser loads every command through its entry point, as `ros2` does.
+    code += 'curiosity_ros2cli.main.build_parser()\n'
+    assert shim_imports_of(code) == []
+
+
+def _imported_names(path):
+    """Yield every module name a shim file imports (relative imports resolved)."""
+    package = ['curiosity_ros2cli', *path.relative_to(SHIM).parent.parts]
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            yield from (alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = package[:len(package) - node.level + 1] if node.level else []
+            module = '.'.join(base + ([node.module] if node.module else []))
+            yield module
+            yield from (f'{module}.{alias.name}' for alias in node.names)
+
+
+def test_no_module_of_the_shim_imports_main_or_the_project():
+    # Registration goes one way: main finds the commands through entry points, the command
+    # modules import curiosity_ros2cli.command and the helpers, never main. Imports inside
+    # functions count too.
+    project = project_packages()
+    for path in sorted(SHIM.rglob('*.py')):
+        names = set(_imported_names(path))
+        if path.name != '__main__.py':
+            assert 'curiosity_ros2cli.main' not in names, path
+        assert not {n for n in names if n.split('.')[0] in project}, path
+
+
+def test_commands_come_from_entry_points():
+    from importlib import metadata
+    found = {e.name: e.value for e in metadata.entry_points(group='curiosity_ros2cli.command')}
+    assert found == {name: f'curiosity_ros2cli.verbs.{name}:add_command' for name in (
+        'action', 'bag', 'interface', 'node', 'param', 'pkg', 'run', 'service', 'topic')}
+
 
 def test_help_lists_commands_and_unknown_command_fails():
     result = ros2('--help')
@@ -266,10 +400,11 @@ def test_topic_echo_once_detects_the_type(talker):
 
 
 def test_topic_hz(talker):
-    with spawn(ros2_command() + ['topic', 'hz', MOTOR_TOPIC, '--window', '10']) as proc:
-        time.sleep(3.5)
-        out, err = stop(proc)
-    assert proc.returncode == 0, err
+    with watch(ros2_command() + ['topic', 'hz', MOTOR_TOPIC, '--window', '10']) as hz:
+        # A full window of 11 messages (10 intervals), then two more reports.
+        hz.wait_for(lambda out, _: 'window: 11' in out and out.count('average rate: ') >= 3)
+        out, err = hz.stop()
+    assert hz.proc.returncode == 0, err
     reports = [line for line in out.splitlines() if line.startswith('average rate: ')]
     assert reports, out + err
     rate = float(reports[-1].split()[-1])
@@ -295,11 +430,16 @@ def test_bag_record_info_play(tmp_path, talker):
     bag = tmp_path / 'bag'
     source = start_talker(topic, 'string', 'ros2cli_test_bag_source')
     try:
-        with spawn(ros2_command() + ['bag', 'record', '-o', bag, topic, MOTOR_TOPIC]) as rec:
-            time.sleep(3.0)
-            out, err = stop(rec)
-        assert rec.returncode == 0, err
-        assert f"Subscribed to topic '{topic}'" in err
+        with watch(ros2_command() + ['bag', 'record', '-o', bag, topic, MOTOR_TOPIC]) as rec:
+            subscribed = rec.wait_for(lambda _, err: all(
+                f"Subscribed to topic '{t}'" in err for t in (topic, MOTOR_TOPIC)))
+            assert subscribed, rec.stop()
+            # An echo that subscribed after the recorder has seen ten messages: the recorder
+            # has had them too.
+            with watch(ros2_command() + ['topic', 'echo', topic, 'std_msgs/msg/String']) as echo:
+                assert echo.wait_for(lambda out, _: out.count('---\n') >= 10), echo.stop()
+            out, err = rec.stop()
+        assert rec.proc.returncode == 0, err
     finally:
         stop(source, signal.SIGTERM)
     assert (bag / 'metadata.yaml').is_file()
@@ -317,12 +457,15 @@ def test_bag_record_info_play(tmp_path, talker):
     assert total == counts[topic][1] + counts[MOTOR_TOPIC][1]
 
     # The source is gone: what echo sees on the topic now comes from the bag.
-    with spawn(ros2_command() + ['topic', 'echo', topic, 'std_msgs/msg/String']) as echo:
-        time.sleep(1.0)
-        played = ros2('bag', 'play', bag, '--topics', topic, '--rate', '4')
+    with watch(ros2_command() + ['topic', 'echo', topic, 'std_msgs/msg/String']) as echo:
+        seen = ros2_until(lambda r: 'Publisher count: 0\nSubscription count: 1\n' in r.stdout,
+                          'topic', 'info', topic)
+        assert 'Subscription count: 1' in seen.stdout, seen.stdout + seen.stderr
+        played = ros2('bag', 'play', bag, '--topics', topic, '--rate', '4',
+                      '--wait-for-subscribers', '10')
         assert played.returncode == 0, played.stderr
-        time.sleep(0.3)
-        out, err = stop(echo)
+        echo.wait_for(lambda out, _: out.count('---\n') >= counts[topic][1], timeout=10)
+        out, err = echo.stop()
     assert out.count('---\n') >= counts[topic][1] - 2, err
     assert out.startswith('data: hello ')
 

@@ -2,12 +2,10 @@
 """`ros2 service list|type|find|call` against a SetBool server in another process."""
 
 import signal
-import subprocess
 import time
 
 import pytest
-from test_ros2cli import (child_env, fixture_process, FIXTURES, ros2, ros2_command, ros2_until,
-                          stop)
+from test_ros2cli import fixture_process, FIXTURES, ros2, ros2_command, ros2_until, watch
 
 SERVER = FIXTURES / 'server.py'
 SERVICE = '/ros2cli_test/set_bool'
@@ -70,11 +68,9 @@ def test_call_of_an_absent_service_gives_up_after_the_timeout(_localhost_dds):
 
 
 def test_call_at_a_rate_repeats_until_ctrl_c(server):
-    proc = subprocess.Popen(ros2_command() + ['service', 'call', SERVICE, TYPE, '{data: true}',
-                                              '-r', '10'],
-                            env=child_env(), text=True, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE)
-    time.sleep(4.0)
-    out, err = stop(proc, signal.SIGINT)
-    assert proc.returncode == 0, err
+    with watch(ros2_command() + ['service', 'call', SERVICE, TYPE, '{data: true}',
+                                 '-r', '10']) as call:
+        call.wait_for(lambda out, _: out.count('response:') >= 3)
+        out, err = call.stop(signal.SIGINT)
+    assert call.proc.returncode == 0, err
     assert out.count('response:') >= 3 and 'Traceback' not in err, out + err

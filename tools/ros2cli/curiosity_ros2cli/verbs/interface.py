@@ -8,6 +8,7 @@ from ament_index_python import get_resource
 from ament_index_python import get_resources
 
 from curiosity_ros2cli import msgutil
+from curiosity_ros2cli.command import add_verbs
 
 BUILTIN_TYPES = frozenset((
     'bool', 'byte', 'char', 'float32', 'float64', 'int8', 'uint8', 'int16', 'uint16', 'int32',
@@ -18,7 +19,6 @@ TITLES = {'msg': 'Messages:', 'srv': 'Services:', 'action': 'Actions:'}
 
 def add_command(commands):
     """Add `ros2 interface` and its verbs."""
-    from curiosity_ros2cli.main import add_verbs
     verbs = add_verbs(commands, 'interface', 'Show information about ROS interfaces')
 
     def add_kind_filters(parser):

@@ -24,6 +24,7 @@ from rclpy.node import NodeNameNonExistentError
 
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
+from curiosity_ros2cli.command import add_verbs
 from curiosity_ros2cli.verbs.node import full_name
 
 INTERRUPTED_RC = 128 + signal.SIGINT
@@ -33,7 +34,6 @@ STATUS_NAMES = {getattr(GoalStatus, f'STATUS_{name}'): name for name in (
 
 def add_command(commands):
     """Add `ros2 action` and its verbs."""
-    from curiosity_ros2cli.main import add_verbs
     verbs = add_verbs(commands, 'action', 'Various action related sub-commands')
 
     parser = verbs.add_parser('list', help='Output a list of action names')

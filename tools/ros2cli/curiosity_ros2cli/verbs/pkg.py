@@ -7,6 +7,8 @@ from ament_index_python.packages import get_package_prefix
 from ament_index_python.packages import get_packages_with_prefixes
 from ament_index_python.packages import PackageNotFoundError
 
+from curiosity_ros2cli.command import add_verbs
+
 
 def package_prefix(name):
     """Return the install prefix of a package, or None when the ament index lacks it."""
@@ -33,7 +35,6 @@ def executable_paths(package_name):
 
 def add_command(commands):
     """Add `ros2 pkg` and its verbs."""
-    from curiosity_ros2cli.main import add_verbs
     verbs = add_verbs(commands, 'pkg', 'Various package related sub-commands')
     parser = verbs.add_parser('list', help='Output a list of available packages')
     parser.set_defaults(func=_list)

@@ -14,6 +14,7 @@ from rclpy.parameter_client import AsyncParameterClient
 import yaml
 
 from curiosity_ros2cli import graph
+from curiosity_ros2cli.command import add_verbs
 from curiosity_ros2cli.verbs.node import full_name
 
 SERVICE_WAIT_S = 5.0
@@ -54,7 +55,6 @@ class _Failure(Exception):
 
 def add_command(commands):
     """Add `ros2 param` and its verbs."""
-    from curiosity_ros2cli.main import add_verbs
     verbs = add_verbs(commands, 'param', 'Various param related sub-commands')
 
     parser = verbs.add_parser('list', help='Output a list of available parameters')

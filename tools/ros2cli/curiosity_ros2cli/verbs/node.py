@@ -4,6 +4,7 @@
 import sys
 
 from curiosity_ros2cli import graph
+from curiosity_ros2cli.command import add_verbs
 
 DUPLICATE_WARNING = ('WARNING: Be aware that there are nodes in the graph that share an exact '
                      'name, which can have unintended side effects.')
@@ -11,7 +12,6 @@ DUPLICATE_WARNING = ('WARNING: Be aware that there are nodes in the graph that s
 
 def add_command(commands):
     """Add `ros2 node` and its verbs."""
-    from curiosity_ros2cli.main import add_verbs
     verbs = add_verbs(commands, 'node', 'Various node related sub-commands')
 
     parser = verbs.add_parser('list', help='Output a list of available nodes')

@@ -7,16 +7,12 @@ import re
 import signal
 import sys
 
+from curiosity_ros2cli.command import COMMAND_GROUP
+from curiosity_ros2cli.command import load_commands
 from curiosity_ros2cli.defer import defer_if_real
 
 DESCRIPTION = ('ros2 is an extensible command-line tool for ROS 2.\n'
                "(The curious-cozmo venv's own ros2: a real ROS 2 ros2 on PATH takes over.)")
-
-
-def _commands():
-    from curiosity_ros2cli.verbs import (action, bag, interface, node, param, pkg, run, service,
-                                         topic)
-    return (action, bag, interface, node, param, pkg, run, service, topic)
 
 
 class Parser(argparse.ArgumentParser):
@@ -31,8 +27,13 @@ class Parser(argparse.ArgumentParser):
         super().error(message)
 
 
-def build_parser():
-    """Build the argparse parser of `ros2` with every command and verb."""
+def build_parser(found=None):
+    """
+    Build the argparse parser of `ros2` with every command and verb.
+
+    found: [(name, add_command)] as load_commands returns it (the entry points of the group
+    curiosity_ros2cli.command, declared in the package's pyproject.toml); loaded when None.
+    """
     parser = Parser(
         prog='ros2', description=DESCRIPTION, allow_abbrev=False,
         formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -44,20 +45,9 @@ def build_parser():
     commands = parser.add_subparsers(
         title='Commands', dest='_command', metavar='Call `ros2 <command> -h` for more '
         'detailed usage.')
-    for module in _commands():
-        module.add_command(commands)
+    for _, add_command in load_commands() if found is None else found:
+        add_command(commands)
     return parser
-
-
-def add_verbs(commands, name, help_text):
-    """Add a command parser whose verbs are subcommands; without a verb it prints its help."""
-    parser = commands.add_parser(name, help=help_text, description=help_text,
-                                 allow_abbrev=False)
-    parser.set_defaults(func=lambda args: (parser.print_help(), 0)[1])
-    verbs = parser.add_subparsers(
-        title='Commands', dest='_verb',
-        metavar=f'Call `ros2 {name} <command> -h` for more detailed usage.')
-    return verbs
 
 
 def _interrupt(signum, frame):
@@ -68,7 +58,13 @@ def main(argv=None):
     """Run the ros2 command line; return its exit code."""
     argv = sys.argv[1:] if argv is None else list(argv)
     defer_if_real(argv)
-    parser = build_parser()
+    found = load_commands()
+    if not found:
+        print(f"ros2: no command found in the entry point group '{COMMAND_GROUP}'; is the "
+              'curiosity-ros2cli package installed (pip install -e tools/ros2cli)?',
+              file=sys.stderr)
+        return 1
+    parser = build_parser(found)
     args = parser.parse_args(argv)
     if not args.use_python_default_buffering:
         sys.stdout.reconfigure(line_buffering=True)

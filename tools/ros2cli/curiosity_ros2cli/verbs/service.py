@@ -14,11 +14,11 @@ from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
+from curiosity_ros2cli.command import add_verbs
 
 
 def add_command(commands):
     """Add `ros2 service` and its verbs."""
-    from curiosity_ros2cli.main import add_verbs
     verbs = add_verbs(commands, 'service', 'Various service related sub-commands')
 
     parser = verbs.add_parser('list', help='Output a list of available services')

@@ -18,6 +18,7 @@ from rclpy.qos import QoSHistoryPolicy
 from rclpy.qos import QoSProfile
 from rclpy.qos import QoSReliabilityPolicy
 
+from curiosity_ros2cli import bagfiles
 from curiosity_ros2cli import bagtypes
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
@@ -335,13 +336,12 @@ def _make_publishers(node, reader, wanted, fast):
 
 
 def _play(args):
-    from curiosity_ros2cli.verbs.bag import open_bag
     if args.rate <= 0:
         return ('rate must be greater than zero (use --as-fast-as-possible to publish without '
                 'waiting)')
     if args.clock < 0:
         return 'Invalid clock frequency: must be positive'
-    reader = open_bag(args.bag_path)
+    reader = bagfiles.open_bag(args.bag_path)
     if isinstance(reader, str):
         return reader
     player = None

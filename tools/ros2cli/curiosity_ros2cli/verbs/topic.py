@@ -2,6 +2,7 @@
 """`ros2 topic list|info|type|find` here; echo, hz and pub live in topic_<verb>.py."""
 
 from curiosity_ros2cli import graph
+from curiosity_ros2cli.command import add_verbs
 from curiosity_ros2cli.verbs import topic_echo
 from curiosity_ros2cli.verbs import topic_hz
 from curiosity_ros2cli.verbs import topic_pub
@@ -9,7 +10,6 @@ from curiosity_ros2cli.verbs import topic_pub
 
 def add_command(commands):
     """Add `ros2 topic` and its verbs."""
-    from curiosity_ros2cli.main import add_verbs
     verbs = add_verbs(commands, 'topic', 'Various topic related sub-commands')
 
     parser = verbs.add_parser('list', help='Output a list of available topics')
