@@ -158,19 +158,21 @@ def _run_info(log, bag_root):
 
 def test_a_recorder_started_long_before_or_after_the_run_records_its_identity(ros_env,
                                                                              tmp_path):
-    # The run's identity comes latched on /curiosity/run_info: no query, no time limit. The
-    # early recorder waits (here until curiosity starts; its 30 s would only make the test
-    # slower: nothing it waits on has a clock); the late one joins after the last turn.
+    # The run's identity comes latched on /curiosity/run_info: no query, no time limit, so an
+    # early recorder waits for it however long it takes (nothing in it has a clock: seconds
+    # here stand for the README's 30) and a late one, joining after the last turn, gets it.
     graph = Graph(ros_env, tmp_path)
     try:
         graph.peers('id-peers')
-        early, early_log = graph.recorder('early', '-p', 'bag_root:=early')
+        every = ('-p', 'log_every_s:=0.0')       # a progress line per message
+        early, early_log = graph.recorder('early', '-p', 'bag_root:=early', *every)
         _, log = graph.curiosity('id', '-p', 'seed:=7', '-p', 'preset:=experiment1',
                                  '-p', 'turns:=15', '-p', 'max_points_per_region:=12')
         assert _wait_for(log, '15 turns done', 60), log.read_text()
-        late, late_log = graph.recorder('late', '-p', 'bag_root:=late')
-        assert _wait_for(late_log, 'recording run', 20), late_log.read_text()
-        assert _wait_for(early_log, 'recording run', 20), early_log.read_text()
+        late, late_log = graph.recorder('late', '-p', 'bag_root:=late', *every)
+        for log in (early_log, late_log):          # every turn reached both recorders
+            assert _wait_for(log, 'recording run', 20), log.read_text()
+            assert _wait_for(log, '; 15 turns recorded', 20), log.read_text()
     finally:
         codes = graph.stop()
     assert codes == [0] * len(codes)

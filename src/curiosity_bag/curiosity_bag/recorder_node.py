@@ -93,8 +93,8 @@ class RecorderNode(Node):
             ('split_bytes', 0, 'start a new storage file once one holds this many bytes '
              '(0: never), like ros2 bag record --max-bag-size',
              {'integer_range': [IntegerRange(from_value=0, to_value=2**62, step=1)]}),
-            ('log_every_s', 5.0, 'seconds between two interest-tree log lines (the first is '
-             'always logged)',
+            ('log_every_s', 5.0, 'seconds between two progress lines (latest tree, turns '
+             'recorded; the first is always logged)',
              {'floating_point_range': [FloatingPointRange(from_value=0.0, to_value=3600.0)]}),
         ]
         for name, default, description, extra in specs:
@@ -110,6 +110,7 @@ class RecorderNode(Node):
         self.run = None                  # the run's RunInfo, once it came
         self._held = []                  # (topic, stamp ns, data) before the bag is open
         self._last_log = None
+        self._tree_line = None           # the latest snapshot, as the progress line shows it
         self._subscriptions = [
             self.create_subscription(MESSAGE_CLASSES[msgtype], topic,
                                      lambda data, t=topic: self._on_message(t, data),
@@ -166,7 +167,8 @@ class RecorderNode(Node):
             self.turns += 1
         elif topic == TREE_TOPIC:
             self.snapshots += 1
-            self._log_tree(data)
+        if topic in (TURN_TOPIC, TREE_TOPIC):
+            self._log_progress(topic, data)
         elif topic == RUN_INFO_TOPIC:
             self._on_run_info(deserialize_message(data, RunInfo))
         if self.writer is None:
@@ -190,15 +192,18 @@ class RecorderNode(Node):
                 f'run {run.run_id} started while recording {self.run.run_id}: one recorder '
                 'records one run; start another recorder for it')
 
-    def _log_tree(self, data):
+    def _log_progress(self, topic, data):
+        if topic == TREE_TOPIC:
+            tree = deserialize_message(data, InterestTree)
+            leaves = sum(1 for region in tree.regions if region.is_leaf)
+            self._tree_line = (f'interest tree at turn {tree.turn_index}: '
+                               f'{len(tree.regions)} regions, {leaves} categories')
         now = time.monotonic()
-        if self._last_log is not None and now - self._last_log < self.p['log_every_s']:
+        if self._tree_line is None or (self._last_log is not None
+                                       and now - self._last_log < self.p['log_every_s']):
             return
         self._last_log = now
-        tree = deserialize_message(data, InterestTree)
-        leaves = sum(1 for region in tree.regions if region.is_leaf)
-        self.get_logger().info(f'interest tree at turn {tree.turn_index}: '
-                               f'{len(tree.regions)} regions, {leaves} categories')
+        self.get_logger().info(f'{self._tree_line}; {self.turns} turns recorded')
 
     def finish(self):
         """Write what is held, close the bag; return a one-line account."""
