@@ -11,6 +11,8 @@
   <exec_depend>python3-numpy</exec_depend>
 
   <test_depend>ament_flake8</test_depend>
+  <test_depend>curiosity_msgs</test_depend>
+  <test_depend>ament_index_python</test_depend>
   <test_depend>ament_pep257</test_depend>
   <test_depend>python3-pytest</test_depend>
 

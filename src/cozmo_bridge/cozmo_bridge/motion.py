@@ -12,6 +12,8 @@ from dataclasses import dataclass
 import math
 import time
 
+from curiosity_common.motor import DISTANCE_BOUNDS_MM, ROTATION_BOUNDS_DEG
+
 from .backend import BackendError
 
 PHASE_TURNING, PHASE_DRIVING, PHASE_CAPTURING, PHASE_RETURNING = 1, 2, 3, 4
@@ -22,8 +24,8 @@ ERROR_NONE, ERROR_OUT_OF_BOUNDS, ERROR_TIMEOUT, ERROR_CANCELED, ERROR_ROBOT = 0,
 class MotorBounds:
     """The motor space of the paper: rotation in [-180, 180] deg, travel in [-80, 80] mm."""
 
-    rotation_deg: tuple = (-180.0, 180.0)
-    distance_mm: tuple = (-80.0, 80.0)
+    rotation_deg: tuple = ROTATION_BOUNDS_DEG
+    distance_mm: tuple = DISTANCE_BOUNDS_MM
 
     def check(self, rotation_deg, distance_mm):
         """Return why (rotation_deg, distance_mm) is not a valid motor goal, or None."""

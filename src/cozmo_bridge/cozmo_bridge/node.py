@@ -14,7 +14,10 @@ import threading
 import time
 
 from builtin_interfaces.msg import Duration
+from curiosity_common.motor import DISTANCE_BOUNDS_MM, ROTATION_BOUNDS_DEG
 from curiosity_common.ros.node_main import run_node
+from curiosity_common.topics import (CAMERA_FRAME_ID, CAMERA_TOPIC, EXECUTE_MOTION_ACTION,
+                                     GROUND_TRUTH_TOPIC, POSE_TOPIC, RECENTRE_ACTION)
 from curiosity_msgs.action import ExecuteMotion, Recentre
 from curiosity_msgs.msg import GroundTruth, MotorCommand, RobotPose
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
@@ -34,7 +37,6 @@ from .sim.layout import default_layout_path, load_layout
 STREAM_INDEX_BASE = 1 << 40         # first frame_index of live stream frames
 
 BACKENDS = ('sim', 'cozmo')
-FRAME_ID = 'cozmo_camera'
 # Images: the publisher is reliable, subscribers pick (perception uses sensor-data QoS).
 IMAGE_QOS = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
                        history=HistoryPolicy.KEEP_LAST)
@@ -61,7 +63,7 @@ def pose_msg(pose):
                      heading_deg=float(pose.heading_deg))
 
 
-def image_msg(rgb, stamp, frame_id=FRAME_ID):
+def image_msg(rgb, stamp, frame_id=CAMERA_FRAME_ID):
     """Convert an H x W x 3 uint8 array to sensor_msgs/Image rgb8."""
     msg = Image(height=rgb.shape[0], width=rgb.shape[1], encoding='rgb8', is_bigendian=0,
                 step=rgb.shape[1] * 3)
@@ -108,18 +110,18 @@ class BridgeNode(Node):
         self._frame_counts = {'capture': 0, 'stream': 0}
         self._frame_lock = threading.Lock()
 
-        self._image_pub = self.create_publisher(Image, '/cozmo/camera/image_raw', IMAGE_QOS)
-        self._pose_pub = self.create_publisher(RobotPose, '/cozmo/pose', 10)
-        self._truth_pub = (self.create_publisher(GroundTruth, '/cozmo/ground_truth',
+        self._image_pub = self.create_publisher(Image, CAMERA_TOPIC, IMAGE_QOS)
+        self._pose_pub = self.create_publisher(RobotPose, POSE_TOPIC, 10)
+        self._truth_pub = (self.create_publisher(GroundTruth, GROUND_TRUTH_TOPIC,
                                                  GROUND_TRUTH_QOS)
                            if backend_name == 'sim' else None)
         actions = ReentrantCallbackGroup()
         self._motion_server = ActionServer(
-            self, ExecuteMotion, '/cozmo/execute_motion', self._execute_motion,
+            self, ExecuteMotion, EXECUTE_MOTION_ACTION, self._execute_motion,
             goal_callback=self._on_motion_goal, cancel_callback=self._on_cancel,
             callback_group=actions)
         self._recentre_server = ActionServer(
-            self, Recentre, '/cozmo/recentre', self._execute_recentre,
+            self, Recentre, RECENTRE_ACTION, self._execute_recentre,
             goal_callback=self._on_recentre_goal, cancel_callback=self._on_cancel,
             callback_group=actions)
         self._stream_group = MutuallyExclusiveCallbackGroup()
@@ -159,10 +161,10 @@ class BridgeNode(Node):
             description='recentre (dock on the cube) after every n-th turn; 0 = never '
                         '(the paper: 5)',
             integer_range=[IntegerRange(from_value=0, to_value=10000)]))
-        self.declare_parameter('rotation_bounds_deg', [-180.0, 180.0], ParameterDescriptor(
-            description='motor bounds of rotation_deg [low, high]; goals outside are rejected'))
-        self.declare_parameter('distance_bounds_mm', [-80.0, 80.0], ParameterDescriptor(
-            description='motor bounds of distance_mm [low, high]; goals outside are rejected'))
+        for name, axis, default in (('rotation_bounds_deg', 'rotation_deg', ROTATION_BOUNDS_DEG),
+                                    ('distance_bounds_mm', 'distance_mm', DISTANCE_BOUNDS_MM)):
+            self.declare_parameter(name, list(default), ParameterDescriptor(
+                description=f'motor bounds of {axis} [low, high]; goals outside are rejected'))
         self.declare_parameter('default_time_allowance_s', 60.0, ParameterDescriptor(
             description='time allowance of a goal that gives 0, seconds',
             floating_point_range=_float_range(0.1, 3600.0)))

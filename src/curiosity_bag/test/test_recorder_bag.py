@@ -82,9 +82,10 @@ def test_a_split_bag_reads_back_with_rosbags_and_mcap(tmp_path):
 
 
 def test_qos_of_the_layout_matches_the_publishers():
-    from curiosity_common.ros import qos
     from curiosity_bag.bag_layout import TOPICS
-    for topic, profile in (('/curiosity/turn', qos.TURN_PUBLISHER_QOS),
+    from curiosity_common.ros import qos
+    for topic, profile in (('/curiosity/run_info', qos.RUN_INFO_QOS),
+                           ('/curiosity/turn', qos.TURN_PUBLISHER_QOS),
                            ('/curiosity/interest_tree', qos.TREE_PUBLISHER_QOS),
                            ('/curiosity/observation', qos.TURN_DATA_QOS),
                            ('/curiosity/frame', qos.TURN_DATA_QOS)):

@@ -19,12 +19,16 @@ import pathlib
 import sys
 
 from curiosity_common.ros.node_main import run_node
+from curiosity_common.ros.qos import LATCHED_QOS, TURN_QOS
+from curiosity_common.topics import (CLASSIFY_SERVICE, EVALUATE_SERVICE, EVALUATION_TOPIC,
+                                     GROUND_TRUTH_TOPIC, LABEL_CATEGORY_SERVICE, LEXICON_TOPIC,
+                                     TREE_TOPIC, TURN_TOPIC)
 from curiosity_msgs.msg import GroundTruth, InterestTree, Turn
 from curiosity_msgs.srv import Classify, LabelCategory
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
@@ -34,15 +38,8 @@ from .lexicon import Lexicon, LexiconError
 from .report import render_markdown
 from .wac import NotTrainedError
 
-# The curiosity node's profiles (grounding does not import curiosity_core: the packages talk
-# through curiosity_msgs over DDS only). Turns: reliable and deep, so none is lost.
-TURN_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
-                      history=HistoryPolicy.KEEP_LAST)
-# The latest snapshot is kept for late joiners; also for the lexicon and the evaluation.
-LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                         history=HistoryPolicy.KEEP_LAST)
-# The bridge publishes ground truth per frame, reliable.
+# The bridge publishes ground truth per frame, reliable; a deeper queue here than its 50, so a
+# retraining wac does not lose frames' truths.
 GROUND_TRUTH_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                               history=HistoryPolicy.KEEP_LAST)
 
@@ -70,17 +67,17 @@ class WacNode(Node):
         self._last_retrain = 0
         self.add_on_set_parameters_callback(self._on_parameters_set)
 
-        self._lexicon_pub = self.create_publisher(String, '/grounding/lexicon', LATCHED_QOS)
-        self._evaluation_pub = self.create_publisher(String, '/grounding/evaluation',
+        self._lexicon_pub = self.create_publisher(String, LEXICON_TOPIC, LATCHED_QOS)
+        self._evaluation_pub = self.create_publisher(String, EVALUATION_TOPIC,
                                                      LATCHED_QOS)
-        self._turns = self.create_subscription(Turn, '/curiosity/turn', self._on_turn, TURN_QOS)
+        self._turns = self.create_subscription(Turn, TURN_TOPIC, self._on_turn, TURN_QOS)
         self._trees = self.create_subscription(
-            InterestTree, '/curiosity/interest_tree', self._on_tree, LATCHED_QOS)
+            InterestTree, TREE_TOPIC, self._on_tree, LATCHED_QOS)
         self._truth = self.create_subscription(
-            GroundTruth, '/cozmo/ground_truth', self._on_ground_truth, GROUND_TRUTH_QOS)
-        self.create_service(Classify, '/grounding/classify', self._classify)
-        self.create_service(LabelCategory, '/grounding/label_category', self._label)
-        self.create_service(Trigger, '/grounding/evaluate', self._evaluate)
+            GroundTruth, GROUND_TRUTH_TOPIC, self._on_ground_truth, GROUND_TRUTH_QOS)
+        self.create_service(Classify, CLASSIFY_SERVICE, self._classify)
+        self.create_service(LabelCategory, LABEL_CATEGORY_SERVICE, self._label)
+        self.create_service(Trigger, EVALUATE_SERVICE, self._evaluate)
         self._publish_lexicon()
         self.get_logger().info(
             f'wac up; following /curiosity/turn and /curiosity/interest_tree; '

@@ -20,6 +20,7 @@ import sys
 import threading
 
 from curiosity_common.ros.node_main import run_node
+from curiosity_common.topics import CAMERA_TOPIC, LIVE_OBSERVATION_TOPIC, PERCEIVE_SERVICE
 from curiosity_msgs.msg import Observation
 from curiosity_msgs.srv import Perceive
 import numpy as np
@@ -33,10 +34,6 @@ from sensor_msgs.msg import Image, RegionOfInterest
 from perception.detection import from_box
 from perception.frames import decode_frame, FrameError
 from perception.pipeline import DETECTORS, EMBEDDERS, Perception, PerceptionConfig
-
-CAMERA_TOPIC = '/cozmo/camera/image_raw'
-OBSERVATION_TOPIC = '/perception/observation'
-PERCEIVE_SERVICE = '/perception/perceive'
 
 
 def _float_range(low, high):
@@ -78,7 +75,7 @@ PARAMETERS = {
     'dinov2_model': ('', 'dinov2 embedder: folder of a DINOv2 checkpoint (save_pretrained '
                      'layout)', {}),
     'live': (False, f'follow {CAMERA_TOPIC} and publish every perceived frame on '
-             f'{OBSERVATION_TOPIC} (newest frame first, the rest dropped)', {}),
+             f'{LIVE_OBSERVATION_TOPIC} (newest frame first, the rest dropped)', {}),
     'attach_frame': (False, 'live mode: copy the source frame into each Observation', {}),
     'torch_threads': (1, 'torch CPU threads (0 = torch default); one is fastest on a shared '
                       'machine', dict(integer_range=_int_range(0, 256))),
@@ -111,7 +108,7 @@ class PerceptionNode(Node):
             self._latest = None
             self._wake = threading.Event()
             self._stop = threading.Event()
-            self._publisher = self.create_publisher(Observation, OBSERVATION_TOPIC, 10)
+            self._publisher = self.create_publisher(Observation, LIVE_OBSERVATION_TOPIC, 10)
             qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                              reliability=ReliabilityPolicy.BEST_EFFORT,
                              durability=qos_profile_sensor_data.durability)
@@ -120,7 +117,8 @@ class PerceptionNode(Node):
             self._worker = threading.Thread(target=self._live_loop, name='perception-live',
                                             daemon=True)
             self._worker.start()
-        mode = f'live: {CAMERA_TOPIC} -> {OBSERVATION_TOPIC}' if values['live'] else 'live off'
+        mode = (f'live: {CAMERA_TOPIC} -> {LIVE_OBSERVATION_TOPIC}' if values['live']
+                else 'live off')
         self.get_logger().info(
             f"perception up: detector '{config.detector}', embedder '{config.embedder}' "
             f'({self._perception.dimension}-d), device {config.device}; serving '

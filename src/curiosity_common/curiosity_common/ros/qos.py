@@ -7,10 +7,12 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 # a late subscriber gets what the transient-local publishers below still hold).
 TURN_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                       history=HistoryPolicy.KEEP_LAST)
-# The latest interest-tree snapshot is kept for late joiners (a recorder or wac started later).
-TREE_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                      history=HistoryPolicy.KEEP_LAST)
+# The latest value is kept for late joiners: an interest-tree snapshot (a recorder or wac
+# started later), the lexicon, the evaluation.
+LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                         history=HistoryPolicy.KEEP_LAST)
+TREE_QOS = LATCHED_QOS
 # What the live node publishes with: the same, but transient local with a deep history, so a
 # recorder whose subscription matches a moment after the loop started (discovery is not
 # instant, and the loop does not wait for it) still gets every turn and snapshot. Volatile
