@@ -20,7 +20,6 @@ completes, so callbacks (the pose, action and service responses) are never block
 
 import gc
 import json
-import sys
 import threading
 
 from curiosity.messages import tree_message, turn_message
@@ -277,7 +276,3 @@ class CuriosityNode(Node):
 def main(args=None):
     """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
     return run_node('curiosity', CuriosityNode, args)
-
-
-if __name__ == '__main__':
-    sys.exit(main())

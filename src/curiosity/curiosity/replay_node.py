@@ -8,7 +8,6 @@ and publishes its own tree on /curiosity/replay/interest_tree. Give it the recor
 and seed (the bag's metadata names both).
 """
 
-import sys
 
 from curiosity.messages import tree_message
 from curiosity.parameters import agent_config, agent_specs, declare
@@ -91,7 +90,3 @@ class ReplayNode(Node):
 def main(args=None):
     """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
     return run_node('replay', ReplayNode, args)
-
-
-if __name__ == '__main__':
-    sys.exit(main())

@@ -22,7 +22,6 @@ Crash safety comes from curiosity_bag.bag_writer (every message flushed, files s
 import datetime
 import json
 import pathlib
-import sys
 import time
 
 from curiosity_bag.bag_layout import bag_topics, curiosity_typestore, TOPICS
@@ -226,7 +225,3 @@ class RecorderNode(Node):
 def main(args=None):
     """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
     return run_node('recorder', RecorderNode, args)
-
-
-if __name__ == '__main__':
-    sys.exit(main())

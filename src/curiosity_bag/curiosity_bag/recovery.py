@@ -15,7 +15,6 @@ raises BagError, whose message names the file and what is wrong; the command pri
 exits 1 (never a traceback).
 """
 
-import argparse
 import io
 import pathlib
 import re
@@ -32,6 +31,7 @@ import yaml
 
 from curiosity_bag.bag_layout import TOPICS, TURN_TOPIC
 from curiosity_bag.bag_writer import merge_metadata, STAGING, write_metadata
+from curiosity_bag.cli import run_on_bags
 from curiosity_bag.errors import BagError
 
 MAGIC = b'\x89MCAP0\r\n'
@@ -255,20 +255,8 @@ def reindex(bag_dir):
 
 def main(argv=None):
     """Reindex the folders given on the command line; exit 1 on bad input."""
-    parser = argparse.ArgumentParser(
-        prog='reindex', description='Rebuild a run bag\'s storage files and metadata.yaml '
-        'after a crash (like `ros2 bag reindex`).')
-    parser.add_argument('bag', nargs='+', help='bag folder, e.g. bags/<run-id>')
-    args = parser.parse_args(argv)
-    status = 0
-    for bag in args.bag:
-        try:
-            for line in reindex(bag):
-                print(line)
-        except (BagError, OSError) as error:
-            print(f'reindex: {error}', file=sys.stderr)
-            status = 1
-    return status
+    return run_on_bags('reindex', "Rebuild a run bag's storage files and metadata.yaml after a "
+                       'crash (like `ros2 bag reindex`).', reindex, argv)
 
 
 if __name__ == '__main__':

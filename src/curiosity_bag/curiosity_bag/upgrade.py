@@ -9,12 +9,12 @@ decoded with the definitions stored in them), and the old metadata.yaml is kept 
 metadata.yaml.v<old version>.
 """
 
-import argparse
 import pathlib
 import shutil
 import sys
 
 from curiosity_bag.bag_writer import write_metadata
+from curiosity_bag.cli import run_on_bags
 from curiosity_bag.errors import BagError
 from curiosity_bag.run_metadata import decode_run_info, encode_run_info, FORMAT_VERSION
 import yaml
@@ -49,19 +49,8 @@ def upgrade(bag_dir):
 
 def main(argv=None):
     """Upgrade the bags given on the command line; exit 1 if one could not be."""
-    parser = argparse.ArgumentParser(
-        prog='upgrade', description='Rewrite older Curious Cozmo run bags in the current bag '
-        f'format ({FORMAT_VERSION}).')
-    parser.add_argument('bag', nargs='+', help='bag folder, e.g. bags/<run-id>')
-    args = parser.parse_args(argv)
-    status = 0
-    for bag in args.bag:
-        try:
-            print(upgrade(bag))
-        except (BagError, OSError) as error:
-            print(f'upgrade: {error}', file=sys.stderr)
-            status = 1
-    return status
+    return run_on_bags('upgrade', 'Rewrite older Curious Cozmo run bags in the current bag '
+                       f'format ({FORMAT_VERSION}).', lambda bag: [upgrade(bag)], argv)
 
 
 if __name__ == '__main__':

@@ -31,6 +31,4 @@ TURN_DATA_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                            history=HistoryPolicy.KEEP_LAST)
 # The run's identity (/curiosity/run_info): published once at start and latched, so a recorder
 # started before or after the first turn gets it.
-RUN_INFO_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                          history=HistoryPolicy.KEEP_LAST)
+RUN_INFO_QOS = LATCHED_QOS
