@@ -2,7 +2,7 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 #
 # `make demo`: experiment 2 of the paper on the simulator, 300 turns, seed 0, through the
-# experiment runner (`ros2 run curiosity_core experiment`): it starts bridge, perception,
+# experiment runner (`ros2 run curiosity_bringup experiment`): it starts bridge, perception,
 # curiosity, recorder and wac, each its own process on a DDS domain of its own, shows the
 # progress, records bags/<run-id>/, asks the WAC evaluation, stops every process it started
 # (also on Ctrl-C) and ends by printing where the report is.
@@ -13,4 +13,4 @@ source "$WS/setup.bash" || exit 1     # before `set -u`: colcon's setup reads un
 set -uo pipefail
 cd "$WS/.." || exit 1
 # exec: Ctrl-C reaches the runner itself, which stops its processes in order.
-exec ros2 run curiosity_core experiment --preset experiment2 --turns 300 --seed 0 --out bags "$@"
+exec ros2 run curiosity_bringup experiment --preset experiment2 --turns 300 --seed 0 --out bags "$@"

@@ -10,10 +10,11 @@ into files), and `turn_cdr`/`frame_cdr` serialise one Turn or Image.
 
 import json
 
-from curiosity_bag.bag_layout import bag_topics, curiosity_typestore
+from curiosity_bag.bag_layout import bag_topics, curiosity_typestore, TOPICS as LAYOUT
 from curiosity_bag.bag_writer import BagWriter
 from curiosity_bag.run_metadata import encode_run_info
-from curiosity_common.topics import FRAME_TOPIC, TURN_TOPIC
+from curiosity_common.topics import (EVALUATION_TOPIC, FRAME_TOPIC, GROUND_TRUTH_TOPIC,
+                                     LEXICON_TOPIC, TREE_TOPIC, TURN_TOPIC)
 import numpy as np
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys.base import Nodetype
@@ -22,11 +23,9 @@ NUMPY = {'bool': np.bool_, 'byte': np.uint8, 'char': np.uint8, 'int8': np.int8,
          'uint8': np.uint8, 'int16': np.int16, 'uint16': np.uint16, 'int32': np.int32,
          'uint32': np.uint32, 'int64': np.int64, 'uint64': np.uint64, 'float32': np.float32,
          'float64': np.float64}
-TOPICS = {'/curiosity/turn': 'curiosity_msgs/msg/Turn',
-          '/curiosity/interest_tree': 'curiosity_msgs/msg/InterestTree',
-          '/cozmo/ground_truth': 'curiosity_msgs/msg/GroundTruth',
-          '/grounding/evaluation': 'std_msgs/msg/String',
-          '/grounding/lexicon': 'std_msgs/msg/String'}
+# The topics a report reads, with their types from the bag layout.
+TOPICS = {topic: LAYOUT[topic][0] for topic in (TURN_TOPIC, TREE_TOPIC, GROUND_TRUTH_TOPIC,
+                                                EVALUATION_TOPIC, LEXICON_TOPIC)}
 
 
 def _zero(store, desc):

@@ -15,11 +15,10 @@ fast as a replay); storing the generator's state instead would not survive a cra
 recorder, whose last metadata may be turns old.
 """
 
+from curiosity_common.status import STATUS_OK
 import numpy as np
 
 from curiosity_core.agent import CuriosityAgent, InvalidObservation
-
-STATUS_OK = 0            # curiosity_msgs/msg/Turn STATUS_OK (pure module: no message import)
 
 
 class ResumeError(ValueError):
