@@ -14,7 +14,7 @@ Printed (one JSON line each):
 - publish: what the curiosity node pays per turn for recording (publishing the frame and the
   observation through rclpy, no subscriber);
 - replay: reading the bag's turns and snapshots and rebuilding the interest tree with the
-  ReplayChecker, every snapshot compared (what `curiosity` mode:=replay does, minus DDS);
+  ReplayChecker, every snapshot compared (what the `replay` node does, minus DDS);
 - resume: re-deriving the agent, RNG included, from the bag (curiosity_core.resume).
 """
 

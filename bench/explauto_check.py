@@ -5,7 +5,7 @@ Side-by-side check of our interest tree against Explauto 1.4.0's InterestTree.
     /tmp/explauto-venv/bin/python bench/explauto_check.py [--points 3000]
 
 Runs in an interpreter that can import explauto (a throw-away venv, never the project's; our
-curiosity_core needs only numpy, scipy and numba there). The same sequences of motor points and
+curiosity_core and curiosity_common need only numpy, scipy and numba there). The same sequences of motor points and
 competences go to both trees; after every 100 points (and at the end) the two trees are walked
 together and must agree node by node: leaf or split, split axis, split value, the points under
 each node (by index, in time order), bounds, learning progress and max leaf progress. Explauto

@@ -1,6 +1,6 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-curiosity_core's ActionClient: a request sent from a thread other than the executor's completes.
+curiosity_common's ActionClient: a request sent from a thread other than the executor's completes.
 
 rclpy's own ActionClient records a request's sequence number only after sending it; a response
 handled in between is dropped and the future never completes (ros2/rclpy#1123). The test makes

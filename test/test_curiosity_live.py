@@ -1,8 +1,8 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The curiosity node across processes: the live loop against a fake bridge and perception
-(test/fake_peers.py), time-outs and bad observations included, then replay
-mode fed with the recorded messages.
+The curiosity nodes across processes: the live loop against a fake bridge and perception
+(test/fake_peers.py), time-outs and bad observations included, then the replay node fed with
+the recorded messages.
 """
 
 import base64

@@ -2,7 +2,7 @@
 """
 The recorder across processes, against the fake bridge and perception (fake_peers.py): a run
 of N turns is N turns in the bag (rosbags and mcap), a SIGKILL of the recorder loses no turn it
-wrote (after `reindex`), the bag replays into `curiosity` mode:=replay with matching regions,
+wrote (after `reindex`), the bag replays into the `replay` node with matching regions,
 and a resumed run goes on as the uninterrupted one.
 
     python test_recording_run.py play BAG   # publish a bag's turns and trees raw, as fast as

@@ -409,6 +409,12 @@ class Runner:
               f"report {result['report_s']} s; total {result['total_s']} s")
         print(f'  bag:    {bag}')
         print(f'  report: {page}')
+        seen = result.get('turns_recorded_live', 0)
+        if metrics['turns'] < seen:
+            # The recorder missed turns that this runner saw: say it, the run is not whole.
+            result['error'] = (f"the bag holds {metrics['turns']} of the {seen} turns the run "
+                               f"published; see {bag / 'logs' / 'recorder.log'}")
+            print(f'experiment: {result["error"]}', file=sys.stderr)
         return result
 
 
