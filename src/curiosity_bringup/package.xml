@@ -11,6 +11,7 @@
   <exec_depend>curiosity_msgs</exec_depend>
   <exec_depend>curiosity_common</exec_depend>
   <exec_depend>curiosity</exec_depend>
+  <exec_depend>curiosity_core</exec_depend>
   <exec_depend>curiosity_bag</exec_depend>
   <exec_depend>curiosity_report</exec_depend>
   <exec_depend>cozmo_bridge</exec_depend>
