@@ -73,6 +73,36 @@ def test_bad_parameter_is_a_clear_error(ros_env, package, exe, argument, named):
     assert 'Traceback' not in out.stderr
 
 
+@pytest.mark.parametrize('package,exe,arguments,named', [
+    ('curiosity', 'curiosity', ['-p', 'turns:=-5'], 'turns'),
+    ('curiosity', 'curiosity', ['-p', 'seed:=abc'], "'seed'"),
+    ('curiosity', 'curiosity', ['--params-file', '/nonexistent/params.yaml'],
+     '/nonexistent/params.yaml'),
+    ('curiosity', 'curiosity', ['--params-file', 'BAD_YAML'], 'BAD_YAML'),
+    ('curiosity', 'curiosity', ['-r', '/curiosity/turn:=bad!!'], 'remap rule'),
+    ('curiosity', 'replay', ['-p', 'turn_topic:=bad topic!!'], "'bad topic!!'"),
+    ('curiosity_bag', 'recorder', ['-p', 'split_turns:=-1'], 'split_turns'),
+    ('curiosity_bag', 'recorder', ['-p', 'bag_root:=A_FILE'], "'bag_root'"),
+    ('cozmo_bridge', 'bridge', ['-p', 'camera_rate_hz:=fast'], "'camera_rate_hz'"),
+    ('grounding', 'wac', ['-p', 'seed:=abc'], "'seed'"),
+])
+def test_every_start_up_error_is_exit_2_and_one_line(ros_env, tmp_path, package, exe,
+                                                     arguments, named):
+    # One start-up path for every node (curiosity_common.ros.node_main.run_node).
+    bad_yaml, a_file = tmp_path / 'bad.yaml', tmp_path / 'a_file'
+    bad_yaml.write_text('foo: [unclosed\n')
+    a_file.write_text('not a folder\n')
+    arguments = [str(bad_yaml) if a == 'BAD_YAML' else a.replace('A_FILE', str(a_file))
+                 for a in arguments]
+    named = named.replace('BAD_YAML', str(bad_yaml))
+    out = subprocess.run(['ros2', 'run', package, exe, '--ros-args', *arguments],
+                         env=ros_env, capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2, out.stdout + out.stderr
+    ours = [line for line in out.stderr.splitlines() if line.startswith(f'{exe}: ')]
+    assert len(ours) == 1 and named in ours[0], out.stderr
+    assert 'Traceback' not in out.stderr
+
+
 def _fresh_shell(script, **env):
     base = {k: v for k, v in os.environ.items()
             if not k.startswith(('ROS_', 'AMENT_', 'COLCON_', 'CURIOSITY_'))}

@@ -102,6 +102,10 @@ class RecorderNode(Node):
         self.p = {name: self.get_parameter(name).value for name, *_ in specs}
         if self.p['run_id']:
             check_run_id(self.p['run_id'])
+        root = pathlib.Path(self.p['bag_root'])
+        if root.exists() and not root.is_dir():
+            raise ValueError(f"parameter 'bag_root' is '{root}', which is not a folder; "
+                             'expected the folder that holds the run bags')
         self.turns = 0
         self.snapshots = 0
         self.writer = None

@@ -13,22 +13,36 @@ A node class may define, each optional:
     finish()         returns a one-line account for the shutdown line ('' for none).
 """
 
+import re
 import signal
 import sys
 import threading
 
 import rclpy
-from rclpy.exceptions import ParameterException
+from rclpy.exceptions import NameValidationException, ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
 
-START_UP_ERRORS = (ValueError, ParameterException)
+# A parameter of the wrong type or out of its range, a bad value our own code refuses, a bad
+# topic, service or node name given as a parameter or a remapping.
+START_UP_ERRORS = (ValueError, ParameterException, NameValidationException)
+
+
+def _one_line(error):
+    """Return an rcl error in one line: without rcl's source locations and its stack."""
+    text = ' '.join(str(error).split())
+    text = re.sub(r',? at /\S+:\d+', '', text)
+    return text.split(' rcl node\'s context')[0].strip(' ,')
 
 
 def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
              executor_class=SingleThreadedExecutor, period_s=0.1):
     """Create node_class(), spin it until asked to stop; return the process's exit code."""
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except RuntimeError as error:      # rclpy's RCLError: a missing or malformed --params-file
+        print(f'{name}: cannot start: {_one_line(error)}', file=sys.stderr)
+        return 2
     asked_to_stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: asked_to_stop.set())
@@ -45,7 +59,8 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
     except ExternalShutdownException:
         pass
     except errors as error:
-        print(f'{name}: {error}', file=sys.stderr)
+        # A name error spans lines (the name, then a caret under the bad character).
+        print(f"{name}: {' '.join(str(error).replace('^', '').split())}", file=sys.stderr)
         return 2
     finally:
         summary = ''
