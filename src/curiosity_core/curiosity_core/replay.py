@@ -56,15 +56,16 @@ class ReplayChecker:
         """Take one recorded turn; return the snapshot checks it made possible."""
         if index in self.processed:
             return []
-        self.processed.add(index)
         if ok:
             try:
                 outcome = self.agent.learn(index, goal, prediction, observed)
             except InvalidObservation as error:
+                # Not processed: a corrupt copy must not shadow the real turn if it follows.
                 self.refused.append((index, str(error)))
-            else:
-                if competence is not None and abs(outcome.competence - competence) > 1e-9:
-                    self.competence_mismatches += 1
+                return []
+            if competence is not None and abs(outcome.competence - competence) > 1e-9:
+                self.competence_mismatches += 1
+        self.processed.add(index)
         return self._compare_ready()
 
     def on_snapshot(self, turn_index, regions):

@@ -75,3 +75,17 @@ def test_replay_refuses_a_malformed_recorded_turn():
     bad[3] = (kind, index, ok, goal, prediction, observed, competence)
     checker = _play(config, bad)
     assert checker.refused and 'observed_vector: [2] is nan' in checker.refused[0][1]
+
+
+def test_a_refused_corrupt_copy_does_not_shadow_the_real_turn():
+    # A damaged copy of a turn arrives first (refused), then the real one: the real one is
+    # learned, and every snapshot still matches.
+    config, messages = _recording(turns=40)
+    kind, index, ok, goal, prediction, observed, competence = messages[3]
+    corrupt = observed.copy()
+    corrupt[0] = np.inf
+    played = messages[:3] + [(kind, index, ok, goal, prediction, corrupt, competence)] + \
+        messages[3:]
+    checker = _play(config, played)
+    assert [i for i, _ in checker.refused] == [index]
+    assert len(checker.checks) == 41 and all(check.matches for check in checker.checks)
