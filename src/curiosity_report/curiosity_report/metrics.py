@@ -184,6 +184,18 @@ def _running_mean(values, window):
     return window, np.convolve(values, np.ones(window) / window, mode='valid')
 
 
+def missing_turns(indices):
+    """Return the [first, last] runs of turn indices absent between 0 and the largest one."""
+    present, gaps, start = set(indices), [], None
+    for index in range(max(present) + 1 if present else 0):
+        if index not in present and start is None:
+            start = index
+        elif index in present and start is not None:
+            gaps.append((start, index - 1))
+            start = None
+    return gaps
+
+
 def analyse(run, window=ROLLING_WINDOW):
     """Reduce a run (bag.Run) once into the RunAnalysis the table, figures and page share."""
     notes = []
@@ -200,6 +212,13 @@ def analyse(run, window=ROLLING_WINDOW):
         np.array([t.learning_progress for t in ok], float), PROGRESS_WINDOW)
     if not run.turns:
         notes.append('The bag holds no /curiosity/turn message: the figures are empty.')
+    gaps = missing_turns(t.index for t in run.turns)
+    if gaps:
+        shown = ', '.join(f'{a}' if a == b else f'{a}-{b}' for a, b in gaps[:10])
+        count = sum(b - a + 1 for a, b in gaps)
+        notes.append(f'{count} turns are missing from the bag (indices {shown}'
+                     f"{', ...' if len(gaps) > 10 else ''}): a lost or left-out storage file? "
+                     'The metrics cover the turns that are there.')
     if run.turns and not run.truths:
         notes.append('The bag holds no /cozmo/ground_truth (not the simulator?): the metrics '
                      'that need what was in view are n/a.')

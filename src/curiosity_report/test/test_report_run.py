@@ -266,3 +266,15 @@ def test_the_object_in_view_is_the_shared_rule(tmp_path):
     analysis = analyse(run)
     assert analysis.labels == {0: 'apple', 1: NONE}
     assert any('frame 12 (turn 2)' in note for note in analysis.notes)
+
+
+def test_a_gap_in_the_turn_indices_is_said(store, tmp_path):
+    # E.g. a bag reindexed after a 0-byte middle file: the page must not pass over the hole.
+    messages = [m for m in _messages() if not (m[0] == '/curiosity/turn' and
+                                               m[2]['index'] in (3, 4, 6))]
+    page, m = write_report(write_bag(tmp_path / 'gap', store, messages,
+                                     custom_data=_run_info()))
+    assert m['turns'] == 6
+    assert '3 turns are missing from the bag (indices 3-4, 6)' in page.read_text()
+    assert 'missing from the bag' not in write_report(
+        write_bag(tmp_path / 'whole', store, _messages(), custom_data=_run_info()))[0].read_text()
