@@ -13,13 +13,16 @@ message and flush the file, so a message is in the kernel's page cache when writ
 a SIGKILL of the process loses none of it. The unfinished file then lacks its summary:
 `curiosity_bag.recovery.reindex` rewrites it from the records it can read and rebuilds
 metadata.yaml. (Closing the chunk uses rosbags' McapWriter.close_chunk and its file object,
-which are not public API: pinned by rosbags 0.11.x; the tests read the files back.)
+which are not public API: pinned by rosbags 0.11.x; the tests read the files back.) Each chunk
+carries the CRC-32 of its records, which rosbags' writer leaves 0, so that a damaged message is
+found by every reader (rosbags, mcap, our recovery) instead of being used.
 """
 
 import os
 import pathlib
 import shutil
 import struct
+import zlib
 
 from rosbags.rosbag2 import StoragePlugin, Writer
 import yaml
@@ -85,6 +88,19 @@ def write_metadata(bag_dir, document):
         out.flush()
         os.fsync(out.fileno())
     os.replace(tmp, path)
+
+
+# A Chunk record: opcode (1 byte), record length (8), message start and end time (8 + 8),
+# uncompressed size (8), then the uncompressed data's CRC-32 (4), which rosbags leaves 0.
+CHUNK_CRC_OFFSET = 1 + 8 + 8 + 8 + 8
+
+
+def _set_chunk_crc(handle, chunk_start, checksum):
+    """Write the CRC of the chunk record that starts at chunk_start; return to the end."""
+    end = handle.tell()
+    handle.seek(chunk_start + CHUNK_CRC_OFFSET)
+    handle.write(struct.pack('<I', checksum))
+    handle.seek(end)
 
 
 def header_stamp_ns(data):
@@ -188,7 +204,10 @@ class BagWriter:
             self._open_file()
         self._writer.write(self._connections[topic], timestamp_ns, data)
         storage = self._writer.storage
+        checksum = zlib.crc32(storage.chunk.bio.getbuffer())
+        chunk_start = storage.bio.tell()
         storage.close_chunk()
+        _set_chunk_crc(storage.bio, chunk_start, checksum)
         storage.bio.flush()
         record = self._file
         record['start_ns'] = min(record['start_ns'], timestamp_ns)

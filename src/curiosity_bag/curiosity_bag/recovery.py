@@ -20,10 +20,13 @@ import pathlib
 import re
 import shutil
 import sys
+import zlib
 
+from mcap.data_stream import ReadDataStream
 from mcap.exceptions import EndOfFile, McapError
-from mcap.records import Channel, Message, Metadata, Schema
-from mcap.stream_reader import StreamReader
+from mcap.reader import make_reader
+from mcap.records import Channel, Chunk, Message, Metadata, Schema
+from mcap.stream_reader import breakup_chunk, StreamReader
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.rosbag2.metadata import dump_qos_v9, parse_qos
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
@@ -34,6 +37,7 @@ from curiosity_bag.bag_writer import merge_metadata, STAGING, write_metadata
 from curiosity_bag.cli import run_on_bags
 from curiosity_bag.errors import BagError
 
+BACKUP = '.reindex-backup'         # originals of the files reindex rewrote
 MAGIC = b'\x89MCAP0\r\n'
 FOOTER_START = b'\x02\x14\x00\x00\x00\x00\x00\x00\x00'
 
@@ -74,6 +78,7 @@ class Scan:
         self.channels = {}         # id -> Channel
         self.messages = []         # (channel id, log time, data)
         self.custom_data = None    # from rosbags' serialized_metadata record, when present
+        self.damaged = []          # what the chunks whose CRC does not match held (left out)
         self.problem = None        # why reading stopped early (None: the file is whole)
         self.complete = False      # it has its footer
         self._read()
@@ -88,27 +93,89 @@ class Scan:
         if data[:8] != MAGIC[:min(8, len(data))]:
             raise BagError(f'{self.path}: is not an MCAP file (bad magic)')
         try:
-            for record in StreamReader(io.BytesIO(data)).records:
-                if isinstance(record, Schema):
-                    self.schemas[record.id] = record
-                elif isinstance(record, Channel):
-                    self.channels[record.id] = record
-                elif isinstance(record, Message):
-                    self.messages.append((record.channel_id, record.log_time, record.data))
-                elif isinstance(record, Metadata) and record.name == 'rosbag2':
-                    self._custom_data(record.metadata.get('serialized_metadata', ''))
+            for record in StreamReader(io.BytesIO(data), emit_chunks=True).records:
+                if isinstance(record, Chunk):
+                    self._chunk(record)
+                else:
+                    self._take(record)
             self.complete = storage_problem(self.path) is None
             if not self.complete:
                 self.problem = 'has no MCAP summary (not closed)'
+            elif self.damaged:
+                self.problem = 'has damaged chunks (CRC mismatch): ' + '; '.join(self.damaged)
         except EndOfFile:
             self.problem = (f'ends after {len(self.messages)} messages without its MCAP '
                             'summary (not closed, or cut short)')
         except McapError as error:
             self.problem = (f'is corrupt after {len(self.messages)} messages '
                             f'({type(error).__name__}: {error})')
+            self._resync(data)
         except Exception as error:  # noqa: B902 - struct errors of a cut-off record
             self.problem = (f'is cut short after {len(self.messages)} messages '
                             f'({type(error).__name__}: {error})')
+            self._resync(data)
+
+    def _resync(self, data):
+        """Read every chunk the file's summary indexes, past a damaged one, if it has one."""
+        try:
+            summary = make_reader(io.BytesIO(data)).get_summary()
+        except Exception:  # noqa: B902 - no readable summary: what the stream gave is all
+            return
+        if summary is None or not summary.chunk_indexes:
+            return
+        read_before = len(self.messages)
+        self.messages, self.damaged = [], []
+        self.schemas.update(summary.schemas)
+        self.channels.update(summary.channels)
+        unreadable = 0
+        for index in summary.chunk_indexes:
+            start = index.chunk_start_offset + 9          # past the opcode and the length
+            try:
+                chunk = Chunk.read(ReadDataStream(io.BytesIO(
+                    data[start:index.chunk_start_offset + index.chunk_length])))
+                self._chunk(chunk)
+            except Exception:  # noqa: B902 - a chunk whose framing is broken: left out
+                unreadable += 1
+        self.messages.sort(key=lambda m: m[1])
+        self.problem += (f'; read again by its chunk index: {len(self.messages)} messages '
+                         f'(the stream gave {read_before}), {unreadable} chunk(s) unreadable')
+
+    def _take(self, record):
+        if isinstance(record, Schema):
+            self.schemas[record.id] = record
+        elif isinstance(record, Channel):
+            self.channels[record.id] = record
+        elif isinstance(record, Message):
+            self.messages.append((record.channel_id, record.log_time, record.data))
+        elif isinstance(record, Metadata) and record.name == 'rosbag2':
+            self._custom_data(record.metadata.get('serialized_metadata', ''))
+
+    def _chunk(self, chunk):
+        # A chunk written with a CRC (0 = none, as older files have) that no longer matches
+        # holds bytes that changed on disk: its messages are named and left out, never used.
+        records = breakup_chunk(chunk)
+        if not chunk.uncompressed_crc or zlib.crc32(_chunk_data(chunk)) == \
+                chunk.uncompressed_crc:
+            for record in records:
+                self._take(record)
+            return
+        for record in records:
+            if isinstance(record, Message):
+                self.damaged.append(self._describe(record))
+            else:
+                self._take(record)
+
+    def _describe(self, message):
+        topic = self.topic(message.channel_id) if message.channel_id in self.channels else \
+            f'channel {message.channel_id}'
+        what = f'a {topic} message logged at {message.log_time} ns'
+        if topic == TURN_TOPIC and len(message.data) >= 24:
+            # Turn: CDR header (4), stamp (8), frame_id (4 + n, padded to 4), then index.
+            length = int.from_bytes(message.data[12:16], 'little')
+            at = 16 + length + (-(16 + length) % 4)
+            if at + 4 <= len(message.data):
+                what += f" (turn {int.from_bytes(message.data[at:at + 4], 'little')})"
+        return what
 
     def _custom_data(self, text):
         try:
@@ -141,6 +208,14 @@ class Scan:
         stamps = [stamp for _, stamp, _ in self.messages]
         return {'path': name, 'start_ns': min(stamps) if stamps else 0,
                 'end_ns': max(stamps) if stamps else 0, 'counts': counts}
+
+
+def _chunk_data(chunk):
+    """Return a chunk's uncompressed records (the recorder writes them uncompressed)."""
+    if chunk.compression == 'zstd':
+        import zstandard
+        return zstandard.decompress(chunk.data, chunk.uncompressed_size)
+    return chunk.data
 
 
 def _topic_info(scans):
@@ -231,6 +306,14 @@ def reindex(bag_dir):
                 path.unlink()
             continue
         if scan.problem or path.parent != bag_dir:
+            if path.parent == bag_dir:
+                backup = bag_dir / BACKUP / path.name
+                if not backup.exists():           # the first original is the one kept
+                    backup.parent.mkdir(exist_ok=True)
+                    shutil.copy2(path, backup)
+                report.append(f'{path}: the original is kept as {backup}')
+            for damaged in scan.damaged:
+                report.append(f'{path}: left out {damaged}: its chunk CRC does not match')
             _rewrite(scan, target, topics)
             if path.parent != bag_dir and path.exists():
                 path.unlink()
