@@ -59,7 +59,7 @@ class Client:
         goal = ExecuteMotion.Goal(
             command=MotorCommand(rotation_deg=rotation_deg, distance_mm=distance_mm),
             return_to_centre=return_to_centre,
-            time_allowance=Duration(sec=int(allowance_s),
+            time_allowance=Duration(sec=math.floor(allowance_s),
                                     nanosec=int((allowance_s % 1) * 1e9)))
         return self.wait(self.motion.send_goal_async(goal, feedback_callback=feedback),
                          what='goal response')
@@ -161,6 +161,7 @@ def test_cancel_stops_the_turn_and_returns(bridge):
     (200.0, 0.0, r'rotation_deg 200 deg is outside \[-180, 180\] deg'),
     (0.0, -80.5, r'distance_mm -80.5 mm is outside \[-80, 80\] mm'),
     (float('nan'), 0.0, r'rotation_deg is nan, not a finite number'),
+    (180.0001, 0.0, r'rotation_deg 180\.0001 deg is outside \[-180, 180\] deg'),
 ])
 def test_goal_outside_the_motor_bounds_is_rejected_with_its_reason(
         bridge, rotation_deg, distance_mm, reason):
@@ -170,6 +171,30 @@ def test_goal_outside_the_motor_bounds_is_rejected_with_its_reason(
     while not re.search('motion goal rejected: ' + reason, bridge.log_path.read_text()):
         assert time.monotonic() < deadline, bridge.log_path.read_text()
         time.sleep(0.1)
+
+
+def _wait_for_log(bridge, pattern):
+    deadline = time.monotonic() + 5
+    while not re.search(pattern, bridge.log_path.read_text()):
+        assert time.monotonic() < deadline, bridge.log_path.read_text()
+        time.sleep(0.1)
+
+
+@pytest.mark.parametrize('allowance_s,shown', [(-1.0, '-1'), (-0.5, '-0.5')])
+def test_goal_with_a_negative_time_allowance_is_rejected(bridge, allowance_s, shown):
+    handle = bridge.send(10.0, 0.0, allowance_s=allowance_s)
+    assert not handle.accepted
+    _wait_for_log(bridge, rf'motion goal rejected: time_allowance {re.escape(shown)} s is '
+                          r'negative \(0 = the default of 60 s\)')
+    recentre = bridge.wait(bridge.recentre.send_goal_async(Recentre.Goal(
+        use_cube=True, time_allowance=Duration(sec=-1))))
+    assert not recentre.accepted
+    _wait_for_log(bridge, r'recentre goal rejected: time_allowance -1 s is negative')
+    # Zero is still the default allowance, and the robot is free again after the rejections.
+    handle = bridge.send(10.0, 0.0, allowance_s=0.0)
+    assert handle.accepted
+    response = bridge.wait(handle.get_result_async(), what='result')
+    assert response.status == GoalStatus.STATUS_SUCCEEDED, response.result.error_msg
 
 
 def test_second_goal_while_busy_is_rejected(bridge):
@@ -214,6 +239,41 @@ def test_malformed_layout_stops_the_node_at_start(ros_env, tmp_path):
     assert out.returncode == 2, out.stderr
     assert f'{layout}:8: objects[0].size_mm' in out.stderr, out.stderr
     assert 'Traceback' not in out.stderr and 'bridge up' not in out.stdout + out.stderr
+
+
+def _start_with_layout(ros_env, layout):
+    return subprocess.run(['ros2', 'run', 'cozmo_bridge', 'bridge', '--ros-args', '-p',
+                           f'layout_file:={layout}'], env=ros_env, capture_output=True,
+                          text=True, timeout=30)
+
+
+@pytest.mark.parametrize('content', [None, b'not an image'])
+def test_layout_with_an_unreadable_image_stops_the_node_at_start(ros_env, tmp_path, content):
+    image = tmp_path / 'photo.png'
+    if content is not None:
+        image.write_bytes(content)
+    layout = tmp_path / 'bad.yaml'
+    layout.write_text(f'objects:\n  - name: photo\n    look: image\n    image: {image}\n'
+                      '    position_mm: [200, 0]\n    size_mm: [90, 70]\n')
+    out = _start_with_layout(ros_env, layout)
+    assert out.returncode == 2, out.stderr
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1, out.stderr
+    assert f'{layout}:4: objects[0].image: cannot read the image {image}' in lines[0], lines
+    assert 'Traceback' not in out.stderr and 'bridge up' not in out.stdout + out.stderr
+
+
+def test_layout_with_an_object_inside_the_robot_stops_the_node_at_start(ros_env, tmp_path):
+    layout = tmp_path / 'bad.yaml'
+    layout.write_text('objects:\n  - name: cat\n    look: cat\n    bearing_deg: 0\n'
+                      '    distance_mm: 0\n    size_mm: [80, 95]\n')
+    out = _start_with_layout(ros_env, layout)
+    assert out.returncode == 2, out.stderr
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1, out.stderr
+    assert f"{layout}:4: objects[0].bearing_deg: " in lines[0], lines
+    assert "comes 0 mm from the robot's start" in lines[0], lines
+    assert 'bridge up' not in out.stdout + out.stderr
 
 
 def test_recentre_every_n_turns(bridge):

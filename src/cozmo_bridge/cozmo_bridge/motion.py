@@ -20,6 +20,12 @@ PHASE_TURNING, PHASE_DRIVING, PHASE_CAPTURING, PHASE_RETURNING = 1, 2, 3, 4
 ERROR_NONE, ERROR_OUT_OF_BOUNDS, ERROR_TIMEOUT, ERROR_CANCELED, ERROR_ROBOT = 0, 1, 2, 3, 4
 
 
+def exact(value):
+    """Format a number in the fewest digits that read back as it (200.0 -> '200')."""
+    text = repr(float(value))
+    return text[:-2] if text.endswith('.0') else text
+
+
 @dataclass(frozen=True)
 class MotorBounds:
     """The motor space of the paper: rotation in [-180, 180] deg, travel in [-80, 80] mm."""
@@ -35,7 +41,9 @@ class MotorBounds:
             if not math.isfinite(value):
                 return f'{name} is {value}, not a finite number'
             if not low <= value <= high:
-                return f'{name} {value:g} {unit} is outside [{low:g}, {high:g}] {unit}'
+                # Every digit: 180.0001 must not read as 180, a value inside the bounds.
+                return (f'{name} {exact(value)} {unit} is outside '
+                        f'[{exact(low)}, {exact(high)}] {unit}')
         return None
 
 

@@ -304,21 +304,36 @@ class BridgeNode(Node):
         with self._busy_lock:
             self._busy = False
 
+    def _allowance_problem(self, duration):
+        """Return why a goal's time_allowance is unusable (it is negative), or None."""
+        seconds = _seconds(duration)
+        if seconds < 0:
+            default = self.get_parameter('default_time_allowance_s').value
+            return (f'time_allowance {motion.exact(seconds)} s is negative '
+                    f'(0 = the default of {default:g} s)')
+        return None
+
     def _on_motion_goal(self, goal):
         command = goal.command
-        reason = self._bounds.check(command.rotation_deg, command.distance_mm)
+        reason = (self._bounds.check(command.rotation_deg, command.distance_mm)
+                  or self._allowance_problem(goal.time_allowance))
         if reason is not None:
             self.get_logger().warning(f'motion goal rejected: {reason}')
             return GoalResponse.REJECT
         return GoalResponse.ACCEPT if self._claim('motion goal') else GoalResponse.REJECT
 
     def _on_recentre_goal(self, goal):
+        reason = self._allowance_problem(goal.time_allowance)
+        if reason is not None:
+            self.get_logger().warning(f'recentre goal rejected: {reason}')
+            return GoalResponse.REJECT
         return GoalResponse.ACCEPT if self._claim('recentre goal') else GoalResponse.REJECT
 
     def _on_cancel(self, goal_handle):
         return CancelResponse.ACCEPT
 
     def _allowance(self, duration):
+        # 0 = the default; a negative allowance never gets here (the goal is rejected).
         seconds = _seconds(duration)
         return seconds if seconds > 0 else self.get_parameter('default_time_allowance_s').value
 

@@ -78,3 +78,79 @@ def test_malformed_layout_names_the_key_and_the_line(text, where, what):
 def test_missing_file_is_a_layout_error(tmp_path):
     with pytest.raises(LayoutError, match='cannot read the layout'):
         load_layout(tmp_path / 'nope.yaml')
+
+
+IMAGE = """\
+objects:
+  - name: photo
+    look: image
+    image: {image}
+    position_mm: [200, 0]
+    size_mm: [90, 70]
+"""
+
+
+@pytest.mark.parametrize('content', [None, b'', b'not an image'])
+def test_image_that_cannot_be_loaded_is_refused_at_load_time(tmp_path, content):
+    image = tmp_path / 'photo.png'
+    if content is not None:
+        image.write_bytes(content)
+    with pytest.raises(LayoutError) as caught:
+        parse_layout(IMAGE.format(image=image), 'bad.yaml')
+    message = str(caught.value)
+    assert message.startswith('bad.yaml:4: objects[0].image: cannot read the image '
+                              f'{image}'), message
+    assert '\n' not in message
+
+
+def test_image_of_a_missing_package_is_refused_at_load_time():
+    with pytest.raises(LayoutError, match=r"^bad\.yaml:4: objects\[0\]\.image: .*no installed "
+                                          r"package 'no_such_package_xyz'"):
+        parse_layout(IMAGE.format(image='"no_such_package_xyz:images/a.jpg"'), 'bad.yaml')
+
+
+def test_relative_image_is_read_from_base_dir(tmp_path):
+    import cv2
+    import numpy as np
+    cv2.imwrite(str(tmp_path / 'photo.png'), np.full((20, 30, 3), 128, np.uint8))
+    layout = parse_layout(IMAGE.format(image='photo.png'), 'good.yaml', base_dir=tmp_path)
+    assert layout.objects[0].image == 'photo.png'
+
+
+@pytest.mark.parametrize('where,size,facing,what', [
+    ('bearing_deg: 0\n    distance_mm: 0', '[80, 95]', None, 'comes 0 mm from'),
+    ('bearing_deg: 55\n    distance_mm: 20', '[80, 95]', None, 'comes 20 mm from'),
+    ('position_mm: [29, 0]', '[10, 10]', None, 'comes 29 mm from'),
+    # Edge-on to the centre: its position is 160 mm away, its near end 160 - 150 = 10 mm.
+    ('position_mm: [160, 0]', '[300, 95]', 90, 'comes 10 mm from'),
+])
+def test_object_inside_the_robots_footprint_is_refused(where, size, facing, what):
+    text = (GOOD.replace('bearing_deg: 55\n    distance_mm: 230', where)
+            .replace('size_mm: [80, 95]', f'size_mm: {size}'))
+    if facing is not None:
+        text += f'    facing_deg: {facing}\n'
+    with pytest.raises(LayoutError) as caught:
+        parse_layout(text, 'bad.yaml')
+    message = str(caught.value)
+    assert message.startswith('bad.yaml:6: objects[0].'), message
+    assert what in message and "the robot's start" in message and '30 mm' in message, message
+
+
+@pytest.mark.parametrize('where,size,facing', [
+    ('position_mm: [30, 0]', '[80, 95]', None),         # facing the robot, just clear of it
+    ('position_mm: [10, 60]', '[400, 100]', -90),       # a long one beside it (test_camera)
+    ('position_mm: [190, 0]', '[300, 95]', 90),         # edge-on, its near end 40 mm away
+])
+def test_object_just_clear_of_the_robot_is_accepted(where, size, facing):
+    text = (GOOD.replace('bearing_deg: 55\n    distance_mm: 230', where)
+            .replace('size_mm: [80, 95]', f'size_mm: {size}'))
+    if facing is not None:
+        text += f'    facing_deg: {facing}\n'
+    assert parse_layout(text, 'good.yaml').objects[0].name == 'cat'
+
+
+def test_robot_footprint_follows_the_layouts_robot_radius():
+    text = GOOD.replace('bearing_deg: 55\n    distance_mm: 230', 'position_mm: [50, 0]')
+    parse_layout(text, 'good.yaml')
+    with pytest.raises(LayoutError, match="comes 50 mm from the robot's start"):
+        parse_layout(text + 'robot:\n  radius_mm: 60\n', 'bad.yaml')

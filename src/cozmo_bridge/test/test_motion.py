@@ -79,6 +79,12 @@ def test_same_seed_same_motions_same_frames():
     (180.5, 0.0, 'rotation_deg 180.5 deg is outside [-180, 180] deg'),
     (0.0, 81.0, 'distance_mm 81 mm is outside [-80, 80] mm'),
     (float('inf'), 0.0, 'rotation_deg is inf, not a finite number'),
+    # The value shown is the value refused, not one rounded onto the bound.
+    (180.0001, 0.0, 'rotation_deg 180.0001 deg is outside [-180, 180] deg'),
+    (-180.00000000000003, 0.0,
+     'rotation_deg -180.00000000000003 deg is outside [-180, 180] deg'),
+    (0.0, 80.0000001, 'distance_mm 80.0000001 mm is outside [-80, 80] mm'),
+    (1e300, 0.0, 'rotation_deg 1e+300 deg is outside [-180, 180] deg'),
 ])
 def test_out_of_bounds_goal_does_not_move(rotation, distance, reason):
     backend = SimBackend(PAPER, seed=1)
@@ -95,6 +101,11 @@ def test_drive_that_would_leave_the_arena_is_refused_after_the_turn():
     assert outcome.error_code == motion.ERROR_OUT_OF_BOUNDS
     assert 'would leave the arena' in outcome.error_msg
     assert abs(backend.pose().x_mm) < 1e-9          # it never drove
+
+
+def test_refused_value_shown_against_bounds_that_are_not_whole():
+    bounds = motion.MotorBounds(rotation_deg=(-90.25, 179.9999))
+    assert bounds.check(180.0, 0.0) == 'rotation_deg 180 deg is outside [-90.25, 179.9999] deg'
 
 
 def test_bounds_are_inclusive():

@@ -12,6 +12,9 @@ import pathlib
 
 import yaml
 
+from .camera import NEAR_MM
+from .looks import image_problem
+
 DEFAULT_LAYOUT_NAME = 'paper_arena.yaml'
 PROCEDURAL_LOOKS = ('cat', 'elephant')
 
@@ -301,11 +304,37 @@ def _read_noise(section):
     return noise
 
 
-def _read_object(source, raw, path, line, arena):
+def robot_clearance(robot, camera):
+    """
+    Return (mm, what): how far objects must keep from the robot's start at the centre.
+
+    The robot's footprint is the disc of robot.radius_mm it keeps from the walls; a camera
+    further forward than that sweeps a larger disc when the robot turns, and nothing nearer to
+    it than its near plane is drawn.
+    """
+    camera_reach = abs(camera.forward_mm) + NEAR_MM
+    if camera_reach > robot.radius_mm:
+        return camera_reach, f"camera.forward_mm + the camera's {NEAR_MM:g} mm near plane"
+    return robot.radius_mm, 'robot.radius_mm'
+
+
+def _distance_from_centre(position, width, facing_deg):
+    """Return how near to the origin the object's base (width wide, across its facing) comes."""
+    across = (-math.sin(math.radians(facing_deg)), math.cos(math.radians(facing_deg)))
+    along = -(position[0] * across[0] + position[1] * across[1])
+    t = min(max(along, -width / 2), width / 2)
+    return math.hypot(position[0] + t * across[0], position[1] + t * across[1])
+
+
+def _read_object(source, raw, path, line, arena, clearance, base_dir):
     section = _Section(source, raw, path, line)
     name = section.string('name')
     look = section.string('look', choices=PROCEDURAL_LOOKS + ('image',))
     image = section.string('image') if look == 'image' else ''
+    if image:
+        problem = image_problem(image, base_dir)
+        if problem is not None:
+            section.error('image', problem)
     if look != 'image' and section.has('image'):
         section.error('image', f"only look 'image' takes an image (this look is {look!r})")
     half_x, half_y = arena.size_mm[0] / 2, arena.size_mm[1] / 2
@@ -327,14 +356,25 @@ def _read_object(source, raw, path, line, arena):
     size = section.numbers('size_mm', 2, low=1.0, high=2000.0)
     towards_centre = math.degrees(math.atan2(-position[1], -position[0]))
     facing = section.number('facing_deg', towards_centre, -360.0, 360.0)
+    nearest = _distance_from_centre(position, size[0], facing)
+    if nearest < clearance[0]:
+        section.error(key, f'({position[0]:.0f}, {position[1]:.0f}) mm: the object '
+                           f'({size[0]:g} mm wide) comes {nearest:.4g} mm from the robot\'s '
+                           f'start at the arena centre, inside the robot\'s '
+                           f'{clearance[0]:g} mm footprint ({clearance[1]})')
     marker = section.flag('marker', False)
     section.done()
     return ArenaObject(name=name, look=look, position_mm=position, size_mm=size,
                        facing_deg=facing, image=image, marker=marker, line=line)
 
 
-def parse_layout(text, source='<string>'):
-    """Parse and validate layout YAML text; raise LayoutError naming the key and the line."""
+def parse_layout(text, source='<string>', base_dir=None):
+    """
+    Parse and validate layout YAML text; raise LayoutError naming the key and the line.
+
+    Image looks are read here, relative to base_dir (None: the working directory), so that a
+    missing or unreadable photo stops the layout, not the renderer; give the Renderer the same.
+    """
     loader = _Loader(text)
     loader.name = source
     try:
@@ -359,7 +399,8 @@ def parse_layout(text, source='<string>'):
         top.error('objects', f'expected a list of objects, got {_kind(raw_objects)}')
     objects = []
     for index, (item, line) in enumerate(zip(raw_objects, raw_objects.lines)):
-        obj = _read_object(source, item, f'objects[{index}]', line, arena)
+        obj = _read_object(source, item, f'objects[{index}]', line, arena,
+                           robot_clearance(robot, camera), base_dir)
         if any(other.name == obj.name for other in objects):
             raise LayoutError(f'{source}:{line}: objects[{index}].name: '
                               f'{obj.name!r} is used twice')
@@ -385,11 +426,11 @@ def default_layout_path():
     return candidates[0] / DEFAULT_LAYOUT_NAME
 
 
-def load_layout(path=None):
+def load_layout(path=None, base_dir=None):
     """Read a layout file (the paper's arena when path is empty); raise LayoutError."""
     path = pathlib.Path(path) if path else default_layout_path()
     try:
         text = path.read_text()
     except (OSError, UnicodeDecodeError) as error:
         raise LayoutError(f'{path}: cannot read the layout: {error}') from None
-    return parse_layout(text, str(path))
+    return parse_layout(text, str(path), base_dir)

@@ -23,14 +23,35 @@ def resolve_image(spec, base_dir=None):
     """Return the path of an image given as 'package:relative/path' or a file path."""
     package, sep, relative = spec.partition(':')
     if sep and '/' not in package and '\\' not in package:
-        found = importlib.util.find_spec(package)
+        try:
+            found = importlib.util.find_spec(package)
+        except (ImportError, ValueError):       # a missing parent package, an empty name
+            found = None
         if found is None or not found.submodule_search_locations:
-            raise FileNotFoundError(f'image {spec!r}: no installed package {package!r}')
+            raise FileNotFoundError(f'cannot read the image {spec!r}: '
+                                    f'no installed package {package!r}')
         return pathlib.Path(list(found.submodule_search_locations)[0]) / relative
     path = pathlib.Path(spec)
     if not path.is_absolute() and base_dir is not None:
         path = pathlib.Path(base_dir) / path
     return path
+
+
+def image_problem(spec, base_dir=None):
+    """Return why the image spec cannot be an object's look (one line), or None."""
+    try:
+        path = resolve_image(spec, base_dir)
+    except FileNotFoundError as error:
+        return str(error)
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        return f'cannot read the image {path}: {error.strerror or error}'
+    # Decoded from memory: cv2.imread would print its own warning for a file it cannot open.
+    if not data or cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR) is None:
+        return f'cannot read the image {path}: ' + (
+            'the file is empty' if not data else 'not an image that OpenCV can decode')
+    return None
 
 
 def _sprite_size(size_mm):
