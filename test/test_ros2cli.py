@@ -358,6 +358,68 @@ def test_message_yaml_like_ros2_echo():
     assert tree.header.stamp.sec > 0
 
 
+def test_yaml_values_are_checked_against_their_field_types():
+    from curiosity_msgs.msg import InterestTree
+    from curiosity_ros2cli import msgutil
+    from sensor_msgs.msg import CameraInfo, Image
+    from std_msgs.msg import Byte, Float32, Int64, UInt64
+
+    def refused(msg_class, values):
+        with pytest.raises((TypeError, ValueError)) as info:
+            msgutil.set_message_fields(msg_class(), values)
+        return str(info.value)
+
+    # The ends of each range fit, one past them does not.
+    assert msgutil.set_message_fields(Int64(), {'data': -2**63}).data == -2**63
+    assert msgutil.set_message_fields(UInt64(), {'data': 2**64 - 1}).data == 2**64 - 1
+    assert refused(UInt64, {'data': 2**64}) == \
+        'data: 18446744073709551616 is outside uint64 [0, 18446744073709551615]'
+    assert refused(Int64, {'data': -2**63 - 1}) == ('data: -9223372036854775809 is outside '
+                                                    'int64 [-9223372036854775808, '
+                                                    '9223372036854775807]')
+    image = msgutil.set_message_fields(Image(), {'width': 4294967295, 'data': [0, 255]})
+    assert image.width == 4294967295 and list(image.data) == [0, 255]
+    assert refused(Image, {'data': [-1]}) == 'data[0]: -1 is outside uint8 [0, 255]'
+    assert msgutil.set_message_fields(Byte(), {'data': 255}).data == b'\xff'
+    assert refused(Byte, {'data': 256}) == 'data: 256 is outside octet [0, 255]'
+    # Floats: integers are fine, strings are not, float32 has a range.
+    assert msgutil.set_message_fields(Float32(), {'data': 2}).data == 2.0
+    assert refused(Float32, {'data': 'fast'}) == "data: 'fast' is not a number (float)"
+    assert refused(Float32, {'data': 1.0e39}).startswith('data: 1e+39 is outside float [')
+    # Fixed-size arrays need their length; elements of nested sequences name their index.
+    assert refused(CameraInfo, {'k': [1.0, 2.0]}) == \
+        'k: 2 values given where double[9] needs exactly 9'
+    assert refused(CameraInfo, {'roi': {'width': -5}}) == \
+        'roi.width: -5 is outside uint32 [0, 4294967295]'
+    assert refused(InterestTree, {'regions': [{}, {'id': 1.5}]}).startswith(
+        'regions[1].id: 1.5 is not an integer (')
+    assert refused(InterestTree, {'regions': [{'lower_bounds': ['a']}]}) == \
+        "regions[0].lower_bounds[0]: 'a' is not a number (double)"
+
+
+def test_topic_pub_and_action_send_goal_refuse_values_that_do_not_fit(_localhost_dds):
+    # The same parser fills `topic pub` messages and `action send_goal` goals.
+    result = ros2('topic', 'pub', '--once', '/ros2cli_test/bad_pub', 'std_msgs/msg/UInt8',
+                  '{data: 256}', '--max-wait-time-secs', '1')
+    assert result.returncode == 1, result.stdout + result.stderr
+    assert result.stderr.splitlines() == [
+        'Failed to populate field: data: 256 is outside uint8 [0, 255]'], result.stderr
+    result = ros2('action', 'send_goal', '/ros2cli_test/absent_motion',
+                  'curiosity_msgs/action/ExecuteMotion',
+                  '{command: {rotation_deg: ninety}, time_allowance: {sec: -1, nanosec: -1}}',
+                  '--timeout', '1')
+    assert result.returncode == 1, result.stdout + result.stderr
+    assert result.stderr.splitlines() == [
+        "Failed to populate field: command.rotation_deg: 'ninety' is not a number (double)"], \
+        result.stderr
+    result = ros2('action', 'send_goal', '/ros2cli_test/absent_motion',
+                  'curiosity_msgs/action/ExecuteMotion', '{time_allowance: {nanosec: -1}}',
+                  '--timeout', '1')
+    assert result.stderr.splitlines() == [
+        'Failed to populate field: time_allowance.nanosec: -1 is outside uint32 '
+        '[0, 4294967295]'], result.stderr
+
+
 # --- against the talker ------------------------------------------------------------------------
 
 def test_topic_list_info_and_type(talker):

@@ -58,6 +58,35 @@ def test_bad_input_is_an_error_message_not_a_traceback(server, args, error):
     assert 'Traceback' not in result.stderr
 
 
+PERCEIVE = 'curiosity_msgs/srv/Perceive'
+
+
+@pytest.mark.parametrize('values, error', [
+    ('{frame: {width: -1}}', 'frame.width: -1 is outside uint32 [0, 4294967295]'),
+    ('{frame: {width: 99999999999}}',
+     'frame.width: 99999999999 is outside uint32 [0, 4294967295]'),
+    ('{frame: {width: 1.5}}', 'frame.width: 1.5 is not an integer (uint32)'),
+    ("{frame: {width: '640'}}", "frame.width: '640' is not an integer (uint32)"),
+    ('{frame: {width: true}}', 'frame.width: true is not an integer (uint32)'),
+    ('{frame: {data: [1, 300]}}', 'frame.data[1]: 300 is outside uint8 [0, 255]'),
+    ('{frame: {data: abc}}', "frame.data: 'abc' is not a list of uint8"),
+    ('{frame: {header: {stamp: {sec: 2147483648}}}}',
+     'frame.header.stamp.sec: 2147483648 is outside int32 [-2147483648, 2147483647]'),
+    ('{frame: {encoding: [rgb8]}}', "frame.encoding: ['rgb8'] is not a string"),
+    ('{attach_frame: 2}', 'attach_frame: 2 is not a boolean (true or false)'),
+    ('{frame: 3}', "frame: Value '3' is expected to be a dictionary but is a int"),
+    ('{frame: {nope: 1}}', "'Image' has no field 'nope'"),
+])
+def test_a_value_that_does_not_fit_its_field_is_refused_before_the_call(
+        _localhost_dds, values, error):
+    # Before: -1 ended in an OverflowError traceback at the call, 99999999999 was sent wrapped
+    # (1215752191), 1.5 and true as 1. Nobody serves the name: the check comes first.
+    result = ros2('service', 'call', '/ros2cli_test/perceive', PERCEIVE, values, '--timeout', '1')
+    assert result.returncode == 1, result.stdout + result.stderr
+    assert result.stderr.splitlines() == [f'Failed to populate field: {error}'], result.stderr
+    assert 'making request' not in result.stdout
+
+
 def test_call_of_an_absent_service_gives_up_after_the_timeout(_localhost_dds):
     started = time.monotonic()
     result = ros2('service', 'call', '/ros2cli_test/absent', TYPE, '--timeout', '1.5')

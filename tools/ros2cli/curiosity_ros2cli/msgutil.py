@@ -3,6 +3,7 @@
 
 import array
 import importlib
+import math
 import sys
 import time
 
@@ -123,14 +124,135 @@ def _now_stamp(stamp):
     return stamp
 
 
-def set_message_fields(msg, values, expand_now=True):
+_INTEGER_RANGES = {
+    f'{sign}int{bits}': (0, 2**bits - 1) if sign else (-2**(bits - 1), 2**(bits - 1) - 1)
+    for sign in ('', 'u') for bits in (8, 16, 32, 64)}
+_INTEGER_RANGES['octet'] = (0, 255)
+_FLOAT_TYPES = ('float', 'double', 'long double')
+_FLOAT32_MAX = 3.4028234663852886e+38
+
+
+def _show(value):
+    """Write a value the way YAML most likely had it, for error messages."""
+    if value is None:
+        return 'null'
+    if isinstance(value, bool):
+        return 'true' if value else 'false'
+    return repr(value) if isinstance(value, str) else str(value)
+
+
+def _where(path, name):
+    return f'{path}.{name}' if path else name
+
+
+def _integer(value, typename, path):
+    if isinstance(value, (bool, numpy.bool_)) or not isinstance(value, (int, numpy.integer)):
+        raise ValueError(f'{path}: {_show(value)} is not an integer ({typename})')
+    value = int(value)
+    low, high = _INTEGER_RANGES[typename]
+    if not low <= value <= high:
+        raise ValueError(f'{path}: {value} is outside {typename} [{low}, {high}]')
+    return value
+
+
+def _basic(value, typename, path):
+    """Check a YAML value against a rosidl basic type and return it as the field holds it."""
+    if typename == 'octet':
+        if isinstance(value, bytes) and len(value) == 1:
+            return value
+        return bytes([_integer(value, typename, path)])
+    if typename in _INTEGER_RANGES:
+        return _integer(value, typename, path)
+    if typename in _FLOAT_TYPES:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError(f'{path}: {_show(value)} is not a number ({typename})')
+        try:
+            number = float(value)
+        except OverflowError:
+            raise ValueError(f'{path}: {value} is outside {typename}') from None
+        if typename == 'float' and math.isfinite(number) and abs(number) > _FLOAT32_MAX:
+            raise ValueError(f'{path}: {_show(value)} is outside float '
+                             f'[{-_FLOAT32_MAX:.9g}, {_FLOAT32_MAX:.9g}]')
+        return number
+    if typename == 'boolean':
+        if isinstance(value, bool):
+            return value
+        if isinstance(value, int) and value in (0, 1):
+            return bool(value)
+        raise ValueError(f'{path}: {_show(value)} is not a boolean (true or false)')
+    if typename in ('char', 'wchar'):
+        if isinstance(value, str) and len(value) == 1:
+            return value
+        raise ValueError(f'{path}: {_show(value)} is not a single character ({typename})')
+    return value
+
+
+def _string(value, rosidl_type, path):
+    if value is None or isinstance(value, (dict, list, tuple)):
+        raise ValueError(f'{path}: {_show(value)} is not a string')
+    if not isinstance(value, str):
+        value = str(value)    # numbers become their text, as in the real ros2
+    limit = getattr(rosidl_type, 'maximum_size', None)
+    if isinstance(limit, int) and len(value) > limit:
+        raise ValueError(f'{path}: {_show(value)} is longer than the {limit} characters '
+                         'the field allows')
+    return value
+
+
+def _element(item, value_type, path, expand_now):
+    """Check and convert one value of a field (or of an array element) of a non-array type."""
+    if isinstance(value_type, definition.BasicType):
+        return _basic(item, value_type.typename, path)
+    if isinstance(value_type, definition.AbstractGenericString):
+        return _string(item, value_type, path)
+    if isinstance(value_type, definition.NamespacedType):
+        elem_class = get_interface_class('/'.join(value_type.namespaced_name()))
+        if isinstance(item, elem_class):
+            return item
+        return set_message_fields(elem_class(), {} if item is None else item, expand_now,
+                                  _path=path)
+    return item
+
+
+def _sequence(field, field_value, rosidl_type, path, expand_now):
+    """Check the length and every item of an array or sequence value; build the field value."""
+    value_type = rosidl_type.value_type
+    elem_name = _type_name(value_type)
+    if isinstance(field_value, (bytes, bytearray)) and elem_name in ('uint8', 'octet'):
+        field_value = list(field_value)
+    elif isinstance(field_value, (array.array, numpy.ndarray)):
+        field_value = field_value.tolist()
+    if not isinstance(field_value, (list, tuple)):
+        raise ValueError(f'{path}: {_show(field_value)} is not a list of {elem_name}')
+    if isinstance(rosidl_type, definition.Array) and len(field_value) != rosidl_type.size:
+        raise ValueError(f'{path}: {len(field_value)} values given where {elem_name}'
+                         f'[{rosidl_type.size}] needs exactly {rosidl_type.size}')
+    if isinstance(rosidl_type, definition.BoundedSequence) and \
+            len(field_value) > rosidl_type.maximum_size:
+        raise ValueError(f'{path}: {len(field_value)} values given where {elem_name}'
+                         f'[<={rosidl_type.maximum_size}] allows at most '
+                         f'{rosidl_type.maximum_size}')
+    items = [_element(item, value_type, f'{path}[{index}]', expand_now)
+             for index, item in enumerate(field_value)]
+    if isinstance(field, array.array):
+        return array.array(field.typecode, items)
+    if isinstance(field, numpy.ndarray):
+        return numpy.array(items, dtype=field.dtype)
+    return items
+
+
+def set_message_fields(msg, values, expand_now=True, _path=''):
     """
     Fill a message from a dict (parsed YAML); 'now' and header 'auto' set the wall time.
 
-    Raises TypeError or ValueError when the values do not fit the message.
+    Every value is checked against its field's type: integers against the range of their type
+    (uint8 .. int64), no float or string for an integer, no string for a float, lists of the
+    right length. Raises TypeError or ValueError, naming the field's path
+    ('frame.width: -1 is outside uint32 [0, 4294967295]'), when the values do not fit.
     """
     if not isinstance(values, dict):
-        raise TypeError(f"Value '{values}' is expected to be a dictionary but is a "
+        where = f'{_path}: ' if _path else ''
+        raise TypeError(f"{where}Value '{values}' is expected to be a dictionary but is a "
                         f'{type(values).__name__}')
     slot_types = dict(zip(msg.get_fields_and_field_types(), msg.SLOT_TYPES))
     for name, field_value in values.items():
@@ -138,33 +260,16 @@ def set_message_fields(msg, values, expand_now=True):
             raise ValueError(f"'{type(msg).__name__}' has no field '{name}'")
         field = getattr(msg, name)
         rosidl_type = slot_types[name]
-        if isinstance(field, array.array):
-            value = array.array(field.typecode, field_value)
-        elif isinstance(field, numpy.ndarray):
-            value = numpy.array(field_value, dtype=field.dtype)
+        path = _where(_path, name)
+        if isinstance(rosidl_type, definition.AbstractNestedType):
+            value = _sequence(field, field_value, rosidl_type, path, expand_now)
         elif expand_now and field_value == 'now' and _is_type(field, 'builtin_interfaces', 'Time'):
             value = _now_stamp(field)
         elif expand_now and field_value == 'auto' and _is_type(field, 'std_msgs', 'Header'):
             _now_stamp(field.stamp)
             value = field
-        elif hasattr(field, 'get_fields_and_field_types'):
-            value = type(field)()
-            set_message_fields(value, field_value or {}, expand_now)
-        elif isinstance(field_value, type(field)):
-            value = field_value
         else:
-            value = type(field)(field_value)
-        value_type = getattr(rosidl_type, 'value_type', None)
-        if isinstance(value_type, definition.NamespacedType):
-            elem_class = get_interface_class('/'.join(value_type.namespaced_name()))
-            elems = []
-            for item in value:
-                if not isinstance(item, elem_class):
-                    submsg = elem_class()
-                    set_message_fields(submsg, item, expand_now)
-                    item = submsg
-                elems.append(item)
-            value = elems
+            value = _element(field_value, rosidl_type, path, expand_now)
         setattr(msg, name, value)
     return msg
 
