@@ -358,6 +358,32 @@ def test_the_node_logged_what_it_ignored(wac, fed):
     wac.wait_for_log(r'turn ignored: turn 901: vectors of 3 values')
 
 
+def test_each_refused_turn_and_a_malformed_tree_get_their_own_line(ros, wac, fed):
+    first = int(RUN['turns'][0])
+    for turn in (Turn(index=910, observed_vector=_vector([0.0] * 3), status=Turn.STATUS_OK),
+                 Turn(index=911, observed_vector=_vector([1.0] * 5), status=Turn.STATUS_OK),
+                 Turn(index=912, observed_vector=_vector([float('nan')] * 8),
+                      status=Turn.STATUS_OK),
+                 Turn(index=first, observed_vector=_vector(RUN['X'][0] + 1.0),
+                      frame_index=RUN['frames'][first], status=Turn.STATUS_OK)):
+        ros.turn_pub.publish(turn)
+    wac.wait_for_log(r"turn ignored: turn 910: vectors of 3 values; the run's vectors have 8")
+    wac.wait_for_log(r'turn ignored: turn 911: vectors of 5 values')
+    wac.wait_for_log(r'turn ignored: turn 912: vectors hold NaN')
+    wac.wait_for_log(rf'turn ignored: turn {first} arrived twice with a different vector; the '
+                     'first one is kept')
+    regions = [dict(r) for r in RUN['regions']]
+    regions[4]['point_turn_indices'] = (list(regions[4]['point_turn_indices'])
+                                        + [regions[3]['point_turn_indices'][0]])
+    ros.tree_pub.publish(_tree_msg(regions, 7777))
+    wac.wait_for_log(r'interest tree at turn 7777 ignored \(the tree of turn \d+ stays in '
+                     r'use\): turn \d+ is a point of two leaves')
+    ros.tree_pub.publish(_tree_msg(RUN['regions'], int(max(RUN['turns']))))
+    response = _classify(ros, _exemplar_of(5))
+    assert response.success and response.prediction.category_id == 5, response.message
+    assert sorted(response.prediction.ranked_category_ids) == [3, 4, 5, 6]
+
+
 def test_a_restarted_node_loads_the_words_of_the_run(ros_env, fed, words_file, tmp_path):
     assert json.loads(words_file.read_text())['words'], 'the labelling test runs first'
     # A second wac beside the first: it is only asked to start, load the file and stop.

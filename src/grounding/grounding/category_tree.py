@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 
 class CategoryTreeError(ValueError):
-    """The region list does not describe a tree (unknown parent, cycle, duplicate id)."""
+    """The region list does not describe a tree (unknown parent, cycle, duplicate id, ...)."""
 
 
 @dataclass(frozen=True)
@@ -32,8 +32,17 @@ class Node:
     point_turn_indices: tuple
 
 
-def _field(region, name):
-    return region[name] if isinstance(region, dict) else getattr(region, name)
+_ABSENT = object()
+
+
+def _field(region, name, default=_ABSENT):
+    if isinstance(region, dict):
+        value = region.get(name, default)
+    else:
+        value = getattr(region, name, default)
+    if value is _ABSENT:
+        raise CategoryTreeError(f'a region has no {name!r}')
+    return value
 
 
 class CategoryTree:
@@ -43,40 +52,92 @@ class CategoryTree:
         """
         Build the tree from regions (dicts or Region messages), the root first.
 
-        Raises CategoryTreeError when a parent is unknown, an id repeats, there is not exactly
-        one root, or two leaves share a category id.
+        Raises CategoryTreeError naming the fault when the regions are not one tree: an id
+        repeats or is negative, a parent is unknown, there is not exactly one root, a region
+        is unreachable (a cycle), a leaf has children, an inner region has none, the child ids
+        a region names (``lower_child_id`` / ``upper_child_id``, checked when given) disagree
+        with the parents its children name, a leaf has no category id, two leaves share a
+        category id, or one turn is a point of two leaves (or twice of one).
+        All the work is linear in the number of regions and points.
         """
         self.turn_index = int(turn_index)
         self.nodes = {}
+        named_children = {}
         for region in regions:
             node = Node(int(_field(region, 'id')), int(_field(region, 'parent_id')),
                         bool(_field(region, 'is_leaf')), int(_field(region, 'category_id')),
                         tuple(int(t) for t in _field(region, 'point_turn_indices')))
+            if node.id < 0:
+                raise CategoryTreeError(f'region id {node.id} is negative')
             if node.id in self.nodes:
                 raise CategoryTreeError(f'region id {node.id} appears twice')
             self.nodes[node.id] = node
-        roots = [n.id for n in self.nodes.values() if n.parent_id < 0]
+            lower = _field(region, 'lower_child_id', None)
+            upper = _field(region, 'upper_child_id', None)
+            if lower is not None or upper is not None:
+                named_children[node.id] = tuple(
+                    -1 if c is None else int(c) for c in (lower, upper))
+        for node in self.nodes.values():
+            if node.parent_id != -1 and node.parent_id not in self.nodes:
+                raise CategoryTreeError(f'region {node.id} names parent {node.parent_id}, '
+                                        'which is not in the tree')
+        roots = [n.id for n in self.nodes.values() if n.parent_id == -1]
         if len(roots) != 1:
             raise CategoryTreeError(f'expected one root region, found {len(roots)}: {roots}')
         self.root_id = roots[0]
         self.children = {node_id: [] for node_id in self.nodes}
         for node in self.nodes.values():
             if node.parent_id >= 0:
-                if node.parent_id not in self.nodes:
-                    raise CategoryTreeError(
-                        f'region {node.id} names parent {node.parent_id}, '
-                        'which is not in the tree')
                 self.children[node.parent_id].append(node.id)
         if self._reachable() != len(self.nodes):
             raise CategoryTreeError('some regions are not reachable from the root (a cycle)')
-        self._leaf_by_category = {}
         for node in self.nodes.values():
-            if node.is_leaf:
-                if node.category_id < 0:
-                    raise CategoryTreeError(f'leaf {node.id} has category id {node.category_id}')
-                if node.category_id in self._leaf_by_category:
-                    raise CategoryTreeError(f'category id {node.category_id} on two leaves')
-                self._leaf_by_category[node.category_id] = node.id
+            self._check_children(node, named_children.get(node.id))
+        self._leaf_by_category = {}
+        leaf_of_turn = {}
+        for node in self.nodes.values():
+            if not node.is_leaf:
+                continue
+            if node.category_id < 0:
+                raise CategoryTreeError(f'leaf {node.id} has category id {node.category_id}')
+            if node.category_id in self._leaf_by_category:
+                raise CategoryTreeError(f'category id {node.category_id} on two leaves')
+            self._leaf_by_category[node.category_id] = node.id
+            for turn in node.point_turn_indices:
+                other = leaf_of_turn.setdefault(turn, node.id)
+                if other != node.id:
+                    raise CategoryTreeError(
+                        f'turn {turn} is a point of two leaves: regions {other} and {node.id}')
+            if len(set(node.point_turn_indices)) != len(node.point_turn_indices):
+                seen = set()
+                twice = next(t for t in node.point_turn_indices if t in seen or seen.add(t))
+                raise CategoryTreeError(f'turn {twice} is twice a point of leaf {node.id}')
+        self._leaf_order = None         # built on the first ring request (see _index)
+        self._span = None
+        self._rings = None
+
+    def _check_children(self, node, named):
+        children = self.children[node.id]
+        if node.is_leaf and children:
+            raise CategoryTreeError(f'leaf region {node.id} has child regions {children}')
+        if not node.is_leaf and not children:
+            raise CategoryTreeError(f'inner region {node.id} has no child regions')
+        if named is None:
+            return
+        if node.is_leaf:
+            if named != (-1, -1):
+                raise CategoryTreeError(
+                    f'leaf region {node.id} names child ids {named[0]} and {named[1]}; '
+                    'a leaf has none (-1)')
+            return
+        for child in named:
+            if child != -1 and child not in self.nodes:
+                raise CategoryTreeError(f'region {node.id} names child {child}, '
+                                        'which is not in the tree')
+        if -1 in named or sorted(named) != sorted(children):
+            raise CategoryTreeError(
+                f'inner region {node.id} names child ids {named[0]} and {named[1]}, but the '
+                f'regions naming it as their parent are {sorted(children)}')
 
     @classmethod
     def from_message(cls, tree):
@@ -127,25 +188,60 @@ class CategoryTree:
             stack.extend(self.children[node.id])
         return sorted(out)
 
+    def _index(self):
+        """
+        Index the leaves depth first, once per tree: the leaves of a subtree are one span.
+
+        One visit per region; afterwards the leaves under any region are a slice of
+        ``_leaf_order`` (``_span[node id]`` = (start, end)), so a ring costs its own size.
+        """
+        if self._span is not None:
+            return
+        order, span = [], {}
+        stack = [(self.root_id, False)]
+        while stack:
+            node_id, done = stack.pop()
+            if done:
+                span[node_id] = (span[node_id], len(order))
+                continue
+            span[node_id] = len(order)
+            node = self.nodes[node_id]
+            if node.is_leaf:
+                order.append(node.category_id)
+            stack.append((node_id, True))
+            stack.extend((child, False) for child in reversed(self.children[node_id]))
+        self._leaf_order, self._span = order, span
+
     def neighbour_rings(self, category_id):
         """
         Return the other categories in rings of growing tree distance, nearest first.
 
-        Ring k holds the leaves under the k-th ancestor that no nearer ring holds; empty rings
-        (none occur in a binary tree, but a tree may be pruned) are left out.
+        Ring k holds the leaves under the k-th ancestor that no nearer ring holds (those under
+        the (k-1)-th ancestor), each ring sorted; empty rings are left out. Costs the depth of
+        the leaf plus the size of the rings (after one linear numbering of the tree).
         """
-        seen = {int(category_id)}
+        self._index()
+        order, span = self._leaf_order, self._span
         rings = []
+        inner = self._leaf_by_category[int(category_id)]
         for ancestor in self.ancestors(category_id):
-            ring = [c for c in self.leaves_under(ancestor) if c not in seen]
-            seen.update(ring)
+            start, end = span[ancestor]
+            skip_start, skip_end = span[inner]
+            ring = order[start:skip_start] + order[skip_end:end]
             if ring:
-                rings.append(ring)
+                rings.append(sorted(ring))
+            inner = ancestor
         return rings
 
     def all_neighbour_rings(self):
-        """Return {category id: its neighbour rings} for every category."""
-        return {c: self.neighbour_rings(c) for c in self.category_ids}
+        """
+        Return {category id: its neighbour rings} for every category (computed once per tree).
+
+        The result is shared: do not change it.
+        """
+        if self._rings is None:
+            self._rings = {c: self.neighbour_rings(c) for c in self.category_ids}
+        return self._rings
 
     def exemplar_labels(self):
         """Return {turn index: category id} over every leaf's points."""

@@ -9,9 +9,20 @@ ground truth (what each frame shows), and asks it to classify, label and evaluat
 The classifiers are retrained lazily: on the next classify, label-by-observation or evaluate
 after the training data changed (a category split, or new exemplars arrived). Every request is
 checked before anything changes: a refused request leaves the state as it was.
+
+**Vector length.** All exemplars of a run have one length (one embedder), but a stray turn must
+not decide it. Until AGREEING_TURNS (3) accepted turns agree on a length, every well-formed turn
+is kept and the length is provisional: the most common one so far (a tie goes to the length seen
+first); only exemplars of that length are used. When a length reaches AGREEING_TURNS turns it
+is fixed for the run: the kept turns of other lengths are dropped (add_turn reports them), and
+any later turn of another length is refused with a ValueError naming both lengths.
+
+**Turn indices.** A turn index is an exemplar's identity. A turn that arrives again with the
+same vector and frame (a re-delivery) is ignored quietly; with anything else it is refused
+(ValueError naming the index): the first one is kept.
 """
 
-from collections import OrderedDict
+from collections import Counter, OrderedDict
 from dataclasses import dataclass
 
 from curiosity_common.ground_truth import object_in_view
@@ -24,6 +35,8 @@ from .wac import as_vectors, NotTrainedError, WordsAsClassifiers
 
 # Ground truth comes per camera frame (~15 Hz while streaming); keep the latest frames only.
 MAX_GROUND_TRUTH_FRAMES = 200_000
+# Accepted turns of one vector length that fix the run's length (see the module's docstring).
+AGREEING_TURNS = 3
 
 
 @dataclass
@@ -56,8 +69,11 @@ class Grounder:
         self.parameters = parameters or GroundingParameters()
         self.lexicon = lexicon if lexicon is not None else Lexicon()
         self.tree = None
-        self.vector_length = None
+        self.vector_length = None           # the run's length, once fixed
+        self.turns_dropped = 0              # kept turns of another length dropped at fixing
+        self.redeliveries = 0               # identical turns ignored
         self._vectors = {}                  # turn index -> observed vector (float64)
+        self._lengths = Counter()           # length -> turns, while it is provisional
         self._frames = {}                   # turn index -> frame index
         self._truth = OrderedDict()         # frame index -> object in view
         self._model = None
@@ -68,16 +84,66 @@ class Grounder:
 
     def add_turn(self, turn_index, vector, frame_index=None):
         """
-        Keep a turn's observed vector as an exemplar; raise ValueError when it is malformed.
+        Keep a turn's observed vector as an exemplar; return the warnings it gave ([] mostly).
 
-        All exemplars must have one length (one embedder per run): the first fixes it.
+        Raises ValueError (keeping everything as it was) for a malformed vector, a vector of
+        another length than the run's fixed one, or a turn index already held with another
+        vector or frame. An identical re-delivery is ignored. The turn that fixes the length
+        returns a warning naming the turns of other lengths it dropped.
         """
-        vector = as_vectors(vector, self.vector_length, f'turn {turn_index}')[0]
-        if self.vector_length is None:
-            self.vector_length = len(vector)
-        self._vectors[int(turn_index)] = vector
-        if frame_index is not None:
-            self._frames[int(turn_index)] = int(frame_index)
+        what = f'turn {turn_index}'
+        vector = as_vectors(vector, None, what)[0]
+        turn = int(turn_index)
+        frame = None if frame_index is None else int(frame_index)
+        if turn in self._vectors:
+            kept = self._vectors[turn]
+            if kept.tobytes() == vector.tobytes() and self._frames.get(turn) == frame:
+                self.redeliveries += 1
+                return []
+            differs = 'frame' if kept.tobytes() == vector.tobytes() else 'vector'
+            raise ValueError(f'{what} arrived twice with a different {differs}; the first one '
+                             'is kept')
+        if self.vector_length is not None and len(vector) != self.vector_length:
+            raise ValueError(f"{what}: vectors of {len(vector)} values; the run's vectors "
+                             f'have {self.vector_length} (fixed by the first {AGREEING_TURNS} '
+                             'turns of one length)')
+        self._vectors[turn] = vector
+        if frame is not None:
+            self._frames[turn] = frame
+        if self.vector_length is not None:
+            return []
+        self._lengths[len(vector)] += 1
+        if self._lengths[len(vector)] < AGREEING_TURNS:
+            return []
+        return self._fix_length(len(vector))
+
+    def _fix_length(self, length):
+        self.vector_length = length
+        self._lengths.clear()
+        stray = sorted(t for t, v in self._vectors.items() if len(v) != length)
+        if not stray:
+            return []
+        lengths = sorted({len(self._vectors[t]) for t in stray})
+        for t in stray:
+            del self._vectors[t]
+            self._frames.pop(t, None)
+        self.turns_dropped += len(stray)
+        shown = ', '.join(str(t) for t in stray[:10]) + (', ...' if len(stray) > 10 else '')
+        return [f'vector length fixed at {length} by {AGREEING_TURNS} turns of that length; '
+                f'dropped {len(stray)} earlier turn(s) of length {lengths}: turns {shown}']
+
+    def current_vector_length(self):
+        """Return the run's vector length: fixed, else provisional (None before any turn)."""
+        if self.vector_length is not None:
+            return self.vector_length
+        if not self._lengths:
+            return None
+        # Counter keeps the order lengths were first seen in; max keeps the first of a tie.
+        return max(self._lengths, key=self._lengths.__getitem__)
+
+    def _exemplar(self, turn, length):
+        vector = self._vectors.get(turn)
+        return vector if vector is not None and len(vector) == length else None
 
     def add_ground_truth(self, frame_index, object_names, image_area_fractions):
         """Keep what a frame shows (its dominant object); raise ValueError when malformed."""
@@ -110,24 +176,27 @@ class Grounder:
         gets None. Turns of the tree whose Turn never arrived are left out (missing_exemplars).
         """
         rows, labels, turns = [], [], []
+        length = self.current_vector_length()
         if self.tree is not None:
             for category in self.tree.category_ids:
                 for turn in self.tree.turns_of(category):
-                    if turn in self._vectors:
-                        rows.append(self._vectors[turn])
+                    vector = self._exemplar(turn, length)
+                    if vector is not None:
+                        rows.append(vector)
                         labels.append(category)
                         turns.append(turn)
         objects = None
         if self._truth:
             objects = [self._truth.get(self._frames.get(t, -1)) for t in turns]
-        X = np.array(rows) if rows else np.zeros((0, self.vector_length or 0))
+        X = np.array(rows) if rows else np.zeros((0, length or 0))
         return X, np.array(labels, dtype=int), np.array(turns, dtype=int), objects
 
     def missing_exemplars(self):
         """Return how many turns of the tree's categories have no exemplar here."""
         if self.tree is None:
             return 0
-        return sum(t not in self._vectors for c in self.tree.category_ids
+        length = self.current_vector_length()
+        return sum(self._exemplar(t, length) is None for c in self.tree.category_ids
                    for t in self.tree.turns_of(c))
 
     def _training_key(self, y, turns):
@@ -152,7 +221,7 @@ class Grounder:
     # -- requests -----------------------------------------------------------------------------
 
     def _check_vector(self, vector):
-        return as_vectors(vector, self.vector_length, 'observation')
+        return as_vectors(vector, self.current_vector_length(), 'observation')
 
     def classify(self, vector):
         """Return the Answer for one vector; raise ValueError / NotTrainedError when refused."""

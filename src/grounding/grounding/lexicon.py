@@ -34,14 +34,18 @@ def validate_word(word):
     """Return the word without surrounding white space, or raise LexiconError saying why."""
     if not isinstance(word, str):
         raise LexiconError(f'word must be a string, got {type(word).__name__}')
+    # Checked before stripping: str.strip() would silently drop control characters such as
+    # '\x1f' or '\x85' at either end.
+    bad = next((n for n, ch in enumerate(word) if not ch.isprintable()), None)
+    if bad is not None:
+        name = ' (NUL)' if word[bad] == '\x00' else ''
+        raise LexiconError(f'word holds a non-printable character {word[bad]!r}{name} at '
+                           f'position {bad}; a word is 1-{MAX_WORD_LENGTH} printable characters')
     word = word.strip()
     if not word:
         raise LexiconError('word is empty')
     if len(word) > MAX_WORD_LENGTH:
         raise LexiconError(f'word is {len(word)} characters long; at most {MAX_WORD_LENGTH}')
-    if not word.isprintable():
-        bad = next(ch for ch in word if not ch.isprintable())
-        raise LexiconError(f'word holds a non-printable character {bad!r}')
     return word
 
 

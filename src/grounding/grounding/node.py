@@ -12,11 +12,18 @@ JSON on /grounding/lexicon (so a recorded run keeps them) and kept in `lexicon_f
 
 The algorithms live in grounding.grounder / wac / evaluation / lexicon; this file only adapts
 them to ROS. Bad input gets success false and a message naming the fault; nothing changes.
+
+Every refused turn and tree is logged as a warning naming the fault (identical repeats within
+5 s are counted, not logged, and the count is logged later). The vector length of a run is fixed
+by the first 3 turns that agree on one (grounding.grounder); a turn index arriving again is
+refused unless identical. A NUL in a word never reaches this node: the client's rclpy cuts the
+string there before it is sent.
 """
 
 import json
 import pathlib
 import sys
+import time
 
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.qos import LATCHED_QOS, TURN_QOS
@@ -27,6 +34,7 @@ from curiosity_msgs.msg import GroundTruth, InterestTree, Turn
 from curiosity_msgs.srv import Classify, LabelCategory
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
+import rclpy.logging
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import String
@@ -35,6 +43,7 @@ from std_srvs.srv import Trigger
 from .category_tree import CategoryTreeError
 from .grounder import Grounder, GroundingParameters
 from .lexicon import Lexicon, LexiconError
+from .repeats import RepeatFilter
 from .report import render_markdown
 from .wac import NotTrainedError
 
@@ -64,6 +73,7 @@ class WacNode(Node):
         self.grounder = Grounder(self._grounding_parameters(), lexicon)
         self.turns_ignored = 0
         self.turns_rejected = 0
+        self._turn_warnings = RepeatFilter(window_s=5.0)
         self._last_retrain = 0
         self.add_on_set_parameters_callback(self._on_parameters_set)
 
@@ -140,18 +150,31 @@ class WacNode(Node):
         if turn.status != Turn.STATUS_OK or len(turn.observed_vector) == 0:
             self.turns_ignored += 1     # the curiosity loop did not learn from it either
             return
+        dropped = self.grounder.turns_dropped
         try:
-            self.grounder.add_turn(turn.index, turn.observed_vector, turn.frame_index)
+            notes = self.grounder.add_turn(turn.index, turn.observed_vector, turn.frame_index)
         except ValueError as error:
             self.turns_rejected += 1
-            self.get_logger().warning(f'turn ignored: {error}', throttle_duration_sec=5.0)
+            self._warn_turn(f'turn ignored: {error}')
+            return
+        self.turns_rejected += self.grounder.turns_dropped - dropped
+        for note in notes:
+            self._warn_turn(note)
+
+    def _warn_turn(self, text):
+        # Every refused turn gets its line; only identical repeats are held back (and counted).
+        for line in self._turn_warnings.lines(text, time.monotonic()):
+            self.get_logger().warning(line)
 
     def _on_tree(self, tree):
         before = self.grounder.categories
         try:
             categories = self.grounder.set_tree(tree.regions, tree.turn_index)
         except CategoryTreeError as error:
-            self.get_logger().error(f'interest tree at turn {tree.turn_index} ignored: {error}')
+            kept = ('no tree yet' if self.grounder.tree is None else
+                    f'the tree of turn {self.grounder.tree.turn_index} stays in use')
+            self.get_logger().warning(
+                f'interest tree at turn {tree.turn_index} ignored ({kept}): {error}')
             return
         if categories != before or self.grounder.tree.turn_index == 0:
             self.get_logger().info(f'categories at turn {tree.turn_index}: {categories}')
@@ -237,9 +260,13 @@ class WacNode(Node):
 
     def finish(self):
         """Return a one-line account for the shutdown log."""
+        logger = rclpy.logging.get_logger(self.get_name())    # the context may be shut down
+        for line in self._turn_warnings.flush():
+            logger.warning(line)
         return (f'{len(self.grounder.categories)} categories, '
                 f'{len(self.grounder.dataset()[1])} exemplars, {len(self.grounder.lexicon)} '
-                f'words, {self.turns_ignored} turns ignored, {self.turns_rejected} rejected')
+                f'words, {self.turns_ignored} turns ignored, {self.turns_rejected} rejected '
+                f'({self._turn_warnings.suppressed} identical warnings not logged)')
 
 
 def main(args=None):

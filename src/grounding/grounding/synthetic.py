@@ -79,6 +79,31 @@ def synthetic_run(n_categories=8, per_category=20, dim=16, separation=4.0, noise
             'frames': {t: 1000 + 3 * t for t in turns}}
 
 
+def chain_regions(n_leaves, per_leaf=1):
+    """
+    Return a chain-shaped tree (the deepest a binary tree gets): regions as Region dicts.
+
+    Each inner region has a leaf and the next inner region as children; leaf k holds turns
+    k * per_leaf ... (k + 1) * per_leaf - 1.
+    """
+    regions, turn, inner = [], 0, 0
+    regions.append({'id': 0, 'parent_id': -1, 'is_leaf': False, 'category_id': -1,
+                    'lower_child_id': 1, 'upper_child_id': 2, 'point_turn_indices': []})
+    for k in range(n_leaves - 1):
+        leaf, nxt = 2 * k + 1, 2 * k + 2
+        last = k == n_leaves - 2
+        for node_id, is_leaf in ((leaf, True), (nxt, last)):
+            points = list(range(turn, turn + per_leaf)) if is_leaf else []
+            turn += len(points)
+            regions.append({'id': node_id, 'parent_id': inner, 'is_leaf': is_leaf,
+                            'category_id': node_id if is_leaf else -1,
+                            'lower_child_id': -1 if is_leaf else nxt + 1,
+                            'upper_child_id': -1 if is_leaf else nxt + 2,
+                            'point_turn_indices': points})
+        inner = nxt
+    return regions
+
+
 def main(argv=None):
     """Print the evaluation report of a synthetic run (defaults: the paper's 16 categories)."""
     from .category_tree import CategoryTree

@@ -90,16 +90,19 @@ class WordsAsClassifiers:
         self.classifiers_ = {}
         self.negatives_ = {}
         self.skipped_ = {}
-        labels = np.unique(y)
+        labels, grouped = np.unique(y, return_inverse=True)
+        by_category = dict(zip((int(c) for c in labels),
+                               np.split(np.argsort(grouped, kind='stable'),
+                                        np.cumsum(np.bincount(grouped))[:-1])))
         for category in labels:
-            positives = np.flatnonzero(y == category)
+            positives = by_category[int(category)]
             if len(positives) < int(self.min_exemplars):
                 self.skipped_[int(category)] = (f'{len(positives)} exemplars, fewer than '
                                                 f'min_exemplars {int(self.min_exemplars)}')
                 continue
             rings = self._rings_of(int(category), labels, neighbour_rings)
             wanted = max(1, math.ceil(self.negative_ratio * len(positives)))
-            negatives = self._sample_negatives(y, rings, wanted, rng)
+            negatives = self._sample_negatives(by_category, rings, wanted, rng)
             if len(negatives) == 0:
                 self.skipped_[int(category)] = 'no exemplar of another category to learn from'
                 continue
@@ -125,20 +128,28 @@ class WordsAsClassifiers:
         return rings + ([rest] if rest else [])
 
     @staticmethod
-    def _sample_negatives(y, rings, wanted, rng):
-        """Return sorted exemplar indices: whole near rings, then a uniform draw from the next."""
-        chosen = []
+    def _sample_negatives(by_category, rings, wanted, rng):
+        """
+        Return sorted exemplar indices: whole near rings, then a uniform draw from the next.
+
+        by_category: {category: its exemplar indices, ascending}. Each ring costs its own
+        exemplars, so the rings past the one that completes the draw cost nothing.
+        """
+        chosen, count = [], 0
+        empty = np.zeros(0, dtype=int)
         for ring in rings:
-            pool = np.flatnonzero(np.isin(y, ring))
-            still = wanted - sum(len(c) for c in chosen)
+            parts = [by_category[c] for c in ring if c in by_category]
+            pool = np.sort(np.concatenate(parts)) if parts else empty
+            still = wanted - count
             if len(pool) <= still:
                 chosen.append(pool)
             else:
                 chosen.append(rng.choice(pool, size=still, replace=False))
-            if sum(len(c) for c in chosen) >= wanted:
+            count += len(chosen[-1])
+            if count >= wanted:
                 break
         if not chosen:
-            return np.zeros(0, dtype=int)
+            return empty
         return np.sort(np.concatenate(chosen)).astype(int)
 
     def _check_fitted(self):

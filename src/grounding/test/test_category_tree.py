@@ -1,9 +1,11 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """The category tree: leaves, ancestry, neighbour rings, and refusals of what is not a tree."""
 
+import time
 from types import SimpleNamespace
 
 from grounding.category_tree import CategoryTree, CategoryTreeError
+from grounding.synthetic import chain_regions, synthetic_run
 import pytest
 
 
@@ -62,3 +64,68 @@ def test_message_like_regions_are_read_by_attribute():
 def test_what_is_not_a_tree_is_refused(regions, reason):
     with pytest.raises(CategoryTreeError, match=reason):
         CategoryTree(regions)
+
+
+def binary(node_id, parent, leaf, lower=-1, upper=-1, turns=()):
+    return dict(region(node_id, parent, leaf, turns), lower_child_id=lower,
+                upper_child_id=upper)
+
+
+@pytest.mark.parametrize('regions,reason', [
+    ([region(0, -1, False), region(1, 0, True), region(2, 1, True)],
+     r'leaf region 1 has child regions \[2\]'),
+    ([region(0, -1, False), region(1, 0, True), region(2, 0, False)],
+     'inner region 2 has no child regions'),
+    ([binary(0, -1, False), binary(1, 0, True), binary(2, 0, True)],
+     r'inner region 0 names child ids -1 and -1, but the regions naming it as their parent '
+     r'are \[1, 2\]'),
+    ([binary(0, -1, False, 1, 9), binary(1, 0, True), binary(2, 0, True)],
+     'region 0 names child 9, which is not in the tree'),
+    ([binary(0, -1, False, 1, 2), binary(1, 0, True, 2, -1), binary(2, 0, True)],
+     'leaf region 1 names child ids 2 and -1'),
+    ([region(0, -1, False), region(1, -5, True)], 'names parent -5, which is not'),
+    ([region(0, -1, False), region(1, 0, True, [4, 5]), region(2, 0, True, [6, 4])],
+     'turn 4 is a point of two leaves: regions 1 and 2'),
+    ([region(0, -1, False), region(1, 0, True, [4, 4]), region(2, 0, True)],
+     'turn 4 is twice a point of leaf 1'),
+    ([region(-3, -1, True)], 'region id -3 is negative'),
+])
+def test_malformed_trees_are_refused_naming_the_fault(regions, reason):
+    with pytest.raises(CategoryTreeError, match=reason):
+        CategoryTree(regions)
+
+
+def test_the_synthetic_trees_are_well_formed():
+    run = synthetic_run(n_categories=5, per_category=3, dim=2, seed=1)
+    assert CategoryTree(run['regions']).category_ids == [4, 5, 6, 7, 8]
+    assert len(CategoryTree(chain_regions(30)).category_ids) == 30
+
+
+class CountingDict(dict):
+    """A dict that counts its look-ups."""
+
+    lookups = 0
+
+    def __getitem__(self, key):
+        CountingDict.lookups += 1
+        return super().__getitem__(key)
+
+
+def test_rings_of_an_800_leaf_chain_visit_each_region_once():
+    # A chain is the worst case: depth 800. The rings used to walk the subtree of every
+    # ancestor of every leaf (cubic: ~52 s here); now one numbering visits each region once.
+    tree = CategoryTree(chain_regions(800), turn_index=1)
+    tree.children = CountingDict(tree.children)
+    CountingDict.lookups = 0
+    started = time.perf_counter()
+    rings = tree.all_neighbour_rings()
+    elapsed = time.perf_counter() - started
+    print(f'all_neighbour_rings of an 800-leaf chain: {elapsed:.2f} s')
+    assert CountingDict.lookups == len(tree.nodes)
+    assert tree.all_neighbour_rings() is rings and CountingDict.lookups == len(tree.nodes)
+    assert rings[1] == [[c for c in tree.category_ids if c != 1]]
+    deepest = tree.category_ids[-1]
+    assert rings[deepest][0] == [deepest - 1] and len(rings[deepest]) == 799
+    for category in (1, 401, deepest):
+        flat = [c for ring in rings[category] for c in ring]
+        assert sorted(flat) == [c for c in tree.category_ids if c != category]

@@ -13,6 +13,11 @@ import pytest
     ('x' * (MAX_WORD_LENGTH + 1), 'word is 65 characters long; at most 64'),
     ('cat\nfish', "non-printable character '\\\\n'"),
     ('ca\x00t', 'non-printable character'),
+    ('cat\x00', r"non-printable character '\\x00' \(NUL\) at position 3; a word is 1-64 "
+     'printable characters'),
+    ('cat\x1f', 'non-printable character'),    # str.strip() used to drop it silently
+    ('\x85cat', 'non-printable character'),
+    ('cat\x1b[0m', 'non-printable character'),
     ('\u200bcat', 'non-printable character'),
     (None, 'word must be a string, got NoneType'),
     (b'cat', 'word must be a string, got bytes'),
