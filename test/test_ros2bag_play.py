@@ -10,6 +10,7 @@ import pathlib
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -21,6 +22,7 @@ from test_ros2cli import child_env
 from test_ros2cli import ros2
 from test_ros2cli import ros2_command
 from test_ros2cli import stop
+from test_ros2cli import watch
 from test_ros2cli import Watched
 
 from curiosity_ros2cli.playclock import PlayClock
@@ -110,6 +112,22 @@ def _trigger(*services):
                             env=child_env(), capture_output=True, text=True, timeout=30)
     assert result.returncode == 0, result.stdout + result.stderr
     return dict(line.split(' ', 1) for line in result.stdout.splitlines())
+
+
+def _write_acked_bag(path, topics, n, pad=0):
+    """Write a bag of n std_msgs/String 'TOPIC I PADDING' on each topic, 1 ms apart."""
+    from curiosity_ros2cli import bagtypes
+    store = bagtypes.new_typestore()
+    string = store.types['std_msgs/msg/String']
+    with Writer(path, version=8, storage_plugin=StoragePlugin.MCAP) as writer:
+        connections = [writer.add_connection(t, 'std_msgs/msg/String', typestore=store)
+                       for t in topics]
+        for i in range(n):
+            for k, connection in enumerate(connections):
+                writer.write(connection, T0 + i * 1_000_000 + k, store.serialize_cdr(
+                    string(data=f'{connection.topic} {i} ' + 'x' * pad),
+                    'std_msgs/msg/String'))
+    return path
 
 
 def _player(*args):
@@ -236,3 +254,80 @@ def test_unknown_types_play_from_the_bag_and_undefined_ones_are_skipped(tmp_path
     assert len(warnings) == 1, played.stderr
     assert f"Skipping topic '{BROKEN}' of type '{BROKEN_TYPE}'" in warnings[0]
     assert 'ros2cli_test_msgs/msg/Gone' in warnings[0]
+
+
+def test_as_fast_as_possible_delivers_the_end_of_the_bag_to_reliable_subscribers(
+        tmp_path, ros_context):
+    # The player used to destroy its publishers 0.2 s after the last publish, with the end of
+    # the bag still unacknowledged: a reliable subscriber lost it now and then (exit 0, no word).
+    # Messages of 16 KB keep the publishers' queues busy enough for that to show.
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.qos import QoSProfile
+    from std_msgs.msg import String
+    topics = ('/play/acked/a', '/play/acked/b')
+    n, plays = 300, 5
+    bag = _write_acked_bag(tmp_path / 'acked', topics, n, pad=16_000)
+    node = rclpy.create_node('ros2cli_test_acked', context=ros_context)
+    got = {t: [] for t in topics}
+    arrived = threading.Condition()
+
+    def take(msg, topic):
+        with arrived:
+            got[topic].append(msg.data.split(' ', 2)[1])
+            arrived.notify_all()
+    for topic in topics:
+        # Reliable, volatile, keep last deeper than the bag: nothing is overwritten here.
+        node.create_subscription(String, topic, lambda m, t=topic: take(m, t),
+                                 QoSProfile(depth=2 * n))
+    executor = SingleThreadedExecutor(context=ros_context)
+    executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    try:
+        for play in range(plays):
+            with arrived:
+                for values in got.values():
+                    values.clear()
+            played = ros2('bag', 'play', bag, '--as-fast-as-possible', timeout=60)
+            assert played.returncode == 0, played.stderr
+            assert '[WARN]' not in played.stderr, played.stderr
+            # Every message was acknowledged before the player exited: it is here or about
+            # to be taken by the executor.
+            with arrived:
+                arrived.wait_for(lambda: all(len(v) >= n for v in got.values()), timeout=10)
+                counts = {t: len(v) for t, v in got.items()}
+                complete = all(v == [str(i) for i in range(n)] for v in got.values())
+            assert complete, f'play {play + 1} of {plays}: {counts} of {n} each'
+    finally:
+        executor.shutdown()
+        spinner.join(timeout=5)
+        node.destroy_node()
+
+
+def test_unacknowledged_messages_are_named_in_one_warning(tmp_path):
+    # A reliable subscriber stopped (SIGSTOP) after it matched never acknowledges: the player
+    # waits --wait-for-acks seconds, names the topic in one warning and still exits 0.
+    topic = '/play/acked/stuck'
+    bag = _write_acked_bag(tmp_path / 'stuck', (topic,), 20)
+    listener = Listener(f'{topic}=std_msgs/msg/String')
+    stopped = False
+    # Paused, the player says so once its publishers matched the subscriptions in the graph.
+    cmd = ros2_command() + ['bag', 'play', bag, '--as-fast-as-possible', '--start-paused',
+                            '--wait-for-acks', '1', '--wait-for-subscribers', '10']
+    with watch(cmd) as player:
+        try:
+            assert player.wait_for(lambda _, err: 'Playback paused' in err), player.stop()
+            listener.watched.proc.send_signal(signal.SIGSTOP)
+            stopped = True
+            assert _trigger('/rosbag2_player/resume')['/rosbag2_player/resume'].startswith('True')
+            player.proc.wait(timeout=30)
+            out, err = player.stop()
+        finally:
+            if stopped:
+                listener.watched.proc.send_signal(signal.SIGCONT)
+            listener.finish()
+    assert player.proc.returncode == 0, err
+    warnings = [x for x in err.splitlines() if '[WARN]' in x]
+    assert len(warnings) == 1, err
+    assert f"'{topic}' (up to 20 of its 20 messages)" in warnings[0], err

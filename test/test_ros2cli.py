@@ -518,17 +518,23 @@ def test_bag_record_info_play(tmp_path, talker):
     total = int(next(x for x in lines if x.startswith('Messages:')).split()[1])
     assert total == counts[topic][1] + counts[MOTOR_TOPIC][1]
 
-    # The source is gone: what echo sees on the topic now comes from the bag.
-    with watch(ros2_command() + ['topic', 'echo', topic, 'std_msgs/msg/String']) as echo:
+    # The source is gone: what echo sees on the topic now comes from the bag. A reliable echo
+    # with a queue deeper than the bag acknowledges every message, and the player waits for
+    # that before it exits (a best-effort one may miss some, and had no publisher to match).
+    n = counts[topic][1]
+    with watch(ros2_command() + ['topic', 'echo', topic, 'std_msgs/msg/String',
+                                 '--qos-reliability', 'reliable',
+                                 '--qos-depth', str(2 * n + 10)]) as echo:
         seen = ros2_until(lambda r: 'Publisher count: 0\nSubscription count: 1\n' in r.stdout,
                           'topic', 'info', topic)
         assert 'Subscription count: 1' in seen.stdout, seen.stdout + seen.stderr
         played = ros2('bag', 'play', bag, '--topics', topic, '--rate', '4',
-                      '--wait-for-subscribers', '10')
+                      '--wait-for-subscribers', '10', timeout=60)
         assert played.returncode == 0, played.stderr
-        echo.wait_for(lambda out, _: out.count('---\n') >= counts[topic][1], timeout=10)
+        assert '[WARN]' not in played.stderr, played.stderr
+        delivered = echo.wait_for(lambda out, _: out.count('---\n') >= n, timeout=20)
         out, err = echo.stop()
-    assert out.count('---\n') >= counts[topic][1] - 2, err
+    assert delivered, f"{out.count('---')} of {n} messages echoed: {err}"
     assert out.startswith('data: hello ')
 
 

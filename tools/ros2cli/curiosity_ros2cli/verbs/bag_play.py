@@ -5,6 +5,11 @@
 Differences from rosbag2 (Jazzy): the control services use std_srvs/srv/Trigger, since
 rosbag2_interfaces is not installed in the pip environment; `--as-fast-as-possible` has no
 rosbag2 counterpart; types not installed here are published from the definitions the bag stores.
+Before it exits, the player waits (up to `--wait-for-acks` seconds, not in rosbag2) until the
+matched reliable subscriptions have acknowledged every message, instead of destroying its
+publishers with the end of the bag still in flight; what is not acknowledged in time is named in
+one warning, and the exit status stays 0, as in rosbag2. Best-effort subscriptions do not
+acknowledge and are not waited for.
 """
 
 import os
@@ -13,6 +18,7 @@ import sys
 import time
 
 import rclpy
+from rclpy.duration import Duration
 from rclpy.qos import QoSDurabilityPolicy
 from rclpy.qos import QoSHistoryPolicy
 from rclpy.qos import QoSProfile
@@ -25,6 +31,9 @@ from curiosity_ros2cli import msgutil
 from curiosity_ros2cli.playclock import PlayClock
 
 DEFAULT_CLOCK_HZ = 40.0
+DEFAULT_WAIT_FOR_ACKS_S = 10.0
+# One wait_for_all_acked call at most this long, so signals and services get their turn.
+ACK_POLL_S = 0.05
 # Debugging aid: publish every topic from the bag's stored definitions, installed or not.
 FROM_SCHEMA_ENV = 'CURIOSITY_ROS2_BAG_PLAY_FROM_SCHEMA'
 SERVICES = ('pause', 'resume', 'toggle_paused', 'is_paused', 'play_next')
@@ -71,6 +80,12 @@ def add_verb(verbs):
     parser.add_argument('--wait-for-subscribers', type=float, default=1.5, metavar='SEC',
                         help='Wait up to SEC seconds for the subscriptions already in the graph '
                              'to match before the first message (default: 1.5)')
+    parser.add_argument('--wait-for-acks', type=float, default=DEFAULT_WAIT_FOR_ACKS_S,
+                        metavar='SEC',
+                        help='Before exiting, wait up to SEC seconds for the reliable '
+                             'subscriptions to acknowledge every message played; a warning '
+                             'names the topics not acknowledged in time (not in rosbag2; '
+                             f'default: {DEFAULT_WAIT_FOR_ACKS_S:g}; 0: check without waiting)')
     parser.set_defaults(func=_play)
 
 
@@ -211,6 +226,7 @@ class Player:
         self.last_stamp = reader.start_time
         self.next_requested = False
         self.count = 0
+        self.published = dict.fromkeys(publishers, 0)
         self.keyboard = _Keyboard(not args.disable_keyboard_controls)
         self.clock_publisher = None
         self.next_clock = time.monotonic()
@@ -296,6 +312,7 @@ class Player:
     def publish(self, topic, data):
         """Publish one message."""
         self.publishers[topic].publish(bytes(data))
+        self.published[topic] += 1
 
     def play_once(self):
         """Play the bag (from --start-offset) once; False when interrupted."""
@@ -314,6 +331,38 @@ class Player:
             self.publish(connection.topic, data)
             self._tick(time.monotonic())
         return True
+
+    def wait_for_acks(self, timeout):
+        """
+        Wait until the reliable subscriptions acknowledged all messages; warn of those not.
+
+        Destroying a publisher drops what it still holds for its readers (the end of a bag
+        played as fast as possible): a reliable reader acknowledges what it got, so wait for
+        that, at most `timeout` seconds. Best-effort publishers return at once.
+        """
+        pending = [t for t, n in self.published.items() if n]
+        end = time.monotonic() + max(timeout, 0.0)
+        poll = Duration(nanoseconds=int(ACK_POLL_S * 1e9))
+        while pending and rclpy.ok():
+            pending = [t for t in pending
+                       if not self.publishers[t].wait_for_all_acked(poll if timeout > 0 else
+                                                                    Duration())]
+            if not pending or time.monotonic() >= end:
+                break
+            rclpy.spin_once(self.node, timeout_sec=0)  # the services still get their turn
+        if pending and rclpy.ok():
+            log('WARN', f'Not acknowledged within --wait-for-acks {timeout:g} s, so possibly not '
+                'delivered to every subscription: ' + ', '.join(
+                    f"'{t}' (up to {self._unacked_bound(t)} of its {self.published[t]} "
+                    'messages)' for t in pending))
+        return not pending
+
+    def _unacked_bound(self, topic):
+        """Return how many of a topic's messages its publisher may still hold unacknowledged."""
+        qos = self.publishers[topic].qos_profile
+        if qos.history == QoSHistoryPolicy.KEEP_LAST:
+            return min(self.published[topic], qos.depth)
+        return self.published[topic]
 
     def close(self):
         """Restore the terminal."""
@@ -341,6 +390,8 @@ def _play(args):
                 'waiting)')
     if args.clock < 0:
         return 'Invalid clock frequency: must be positive'
+    if args.wait_for_acks < 0:
+        return '--wait-for-acks must not be negative (0: check without waiting)'
     reader = bagfiles.open_bag(args.bag_path)
     if isinstance(reader, str):
         return reader
@@ -362,7 +413,9 @@ def _play(args):
                         graph.spin_for(node, args.delay)
                     if not player.play_once() or not args.loop:
                         break
-                # Reliable delivery of the last messages needs the publishers a moment longer.
+                # Reliable subscriptions acknowledge the last messages; best-effort ones do
+                # not, so they get a moment before the publishers go.
+                player.wait_for_acks(args.wait_for_acks)
                 graph.spin_for(node, 0.2)
             except KeyboardInterrupt:
                 pass
