@@ -247,6 +247,16 @@ def _start_with_layout(ros_env, layout):
                           text=True, timeout=30)
 
 
+def _refused_layout(ros_env, layout):
+    """Return the one line a bridge refusing layout at start says (exit 2, no traceback)."""
+    out = _start_with_layout(ros_env, layout)
+    assert out.returncode == 2, out.stderr
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and 'Traceback' not in out.stderr, out.stderr
+    assert 'bridge up' not in out.stdout + out.stderr
+    return lines[0]
+
+
 @pytest.mark.parametrize('content', [None, b'not an image'])
 def test_layout_with_an_unreadable_image_stops_the_node_at_start(ros_env, tmp_path, content):
     image = tmp_path / 'photo.png'
@@ -255,25 +265,17 @@ def test_layout_with_an_unreadable_image_stops_the_node_at_start(ros_env, tmp_pa
     layout = tmp_path / 'bad.yaml'
     layout.write_text(f'objects:\n  - name: photo\n    look: image\n    image: {image}\n'
                       '    position_mm: [200, 0]\n    size_mm: [90, 70]\n')
-    out = _start_with_layout(ros_env, layout)
-    assert out.returncode == 2, out.stderr
-    lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1, out.stderr
-    assert f'{layout}:4: objects[0].image: cannot read the image {image}' in lines[0], lines
-    assert 'Traceback' not in out.stderr and 'bridge up' not in out.stdout + out.stderr
+    line = _refused_layout(ros_env, layout)
+    assert f'{layout}:4: objects[0].image: cannot read the image {image}' in line, line
 
 
 def test_layout_with_an_object_inside_the_robot_stops_the_node_at_start(ros_env, tmp_path):
     layout = tmp_path / 'bad.yaml'
     layout.write_text('objects:\n  - name: cat\n    look: cat\n    bearing_deg: 0\n'
                       '    distance_mm: 0\n    size_mm: [80, 95]\n')
-    out = _start_with_layout(ros_env, layout)
-    assert out.returncode == 2, out.stderr
-    lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1, out.stderr
-    assert f"{layout}:4: objects[0].bearing_deg: " in lines[0], lines
-    assert "comes 0 mm from the robot's start" in lines[0], lines
-    assert 'bridge up' not in out.stdout + out.stderr
+    line = _refused_layout(ros_env, layout)
+    assert f"{layout}:4: objects[0].bearing_deg: " in line, line
+    assert "comes 0 mm from the robot's start" in line, line
 
 
 def test_recentre_every_n_turns(bridge):
