@@ -113,7 +113,7 @@ class RecorderNode(Node):
         self.run = None                  # the run's RunInfo, once it came
         self._held = []                  # (topic, stamp ns, data) before the bag is open
         self._last_log = None
-        self._tree_line = None           # the latest snapshot, as the progress line shows it
+        self._latest_tree = None         # the latest snapshot, serialized
         self._subscriptions = [
             self.create_subscription(MESSAGE_CLASSES[msgtype], topic,
                                      lambda data, t=topic: self._on_message(t, data),
@@ -197,16 +197,16 @@ class RecorderNode(Node):
 
     def _log_progress(self, topic, data):
         if topic == TREE_TOPIC:
-            tree = deserialize_message(data, InterestTree)
-            leaves = sum(1 for region in tree.regions if region.is_leaf)
-            self._tree_line = (f'interest tree at turn {tree.turn_index}: '
-                               f'{len(tree.regions)} regions, {leaves} categories')
+            self._latest_tree = data        # decoded only when a line is due: trees grow
         now = time.monotonic()
-        if self._tree_line is None or (self._last_log is not None
-                                       and now - self._last_log < self.p['log_every_s']):
+        if self._latest_tree is None or (self._last_log is not None
+                                         and now - self._last_log < self.p['log_every_s']):
             return
         self._last_log = now
-        self.get_logger().info(f'{self._tree_line}; {self.turns} turns recorded')
+        tree = deserialize_message(self._latest_tree, InterestTree)
+        leaves = sum(1 for region in tree.regions if region.is_leaf)
+        self.get_logger().info(f'interest tree at turn {tree.turn_index}: {len(tree.regions)} '
+                               f'regions, {leaves} categories; {self.turns} turns recorded')
 
     def finish(self):
         """Write what is held, close the bag; return a one-line account."""
