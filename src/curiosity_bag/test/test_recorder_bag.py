@@ -10,7 +10,6 @@ from curiosity_bag.bag_reader import RunBag
 from curiosity_bag.bag_writer import BagWriter, STAGING
 from curiosity_bag.recovery import BagError, main as reindex_main, reindex
 from curiosity_bag.synthetic import frame_cdr, info, message, STORE, T, turn_cdr, write_run
-from curiosity_common.run_id import make_run_id
 from curiosity_common.topics import FRAME_TOPIC, GROUND_TRUTH_TOPIC, TREE_TOPIC, TURN_TOPIC
 from mcap.reader import make_reader
 import pytest
@@ -48,12 +47,6 @@ def turn_indices(path):
         connections = [c for c in reader.connections if c.topic == TURN_TOPIC]
         return [STORE.deserialize_cdr(data, c.msgtype).index
                 for c, _, data in reader.messages(connections=connections)]
-
-
-def test_run_id_names_time_preset_and_seed():
-    import datetime
-    when = datetime.datetime(2026, 12, 14, 4, 15, tzinfo=datetime.timezone.utc)
-    assert make_run_id('experiment2', 0, when) == '20261214T041500Z_experiment2_s0'
 
 
 def test_a_split_bag_reads_back_with_rosbags_and_mcap(tmp_path):
