@@ -255,11 +255,13 @@ def _feed(ros, wac):
     last = int(max(RUN['turns']))
     ros.tree_pub.publish(_tree_msg(RUN['regions'], last))
     wac.wait_for_log(rf'categories at turn {last}: \[3, 4, 5, 6\]')
-    # Turns travel on their own topic: wait until the evaluation sees every exemplar.
+    # Turns and ground truth travel on topics of their own: wait until the evaluation sees
+    # every exemplar and the truth of every one (DDS promises no order between topics).
     deadline = time.monotonic() + CALL_TIMEOUT_S
     while True:
         report = ros.call(ros.evaluate, Trigger.Request())
-        if report.success and '| exemplars | 60 |' in report.message:
+        if report.success and '| exemplars | 60 |' in report.message and \
+                '| exemplars without ground truth | 0 |' in report.message:
             break
         assert time.monotonic() < deadline, report.message
         ros.executor.spin_once(timeout_sec=0.1)
