@@ -116,14 +116,17 @@ class BridgeNode(Node):
                                                  GROUND_TRUTH_QOS)
                            if backend_name == 'sim' else None)
         actions = ReentrantCallbackGroup()
+        # rclpy keeps a finished goal's result for result_timeout (900 s by default): with a
+        # frame in every result that is ~165 kB a turn of memory for 15 minutes.
+        keep = self.get_parameter('result_timeout_s').value
         self._motion_server = ActionServer(
             self, ExecuteMotion, EXECUTE_MOTION_ACTION, self._execute_motion,
             goal_callback=self._on_motion_goal, cancel_callback=self._on_cancel,
-            callback_group=actions)
+            callback_group=actions, result_timeout=keep)
         self._recentre_server = ActionServer(
             self, Recentre, RECENTRE_ACTION, self._execute_recentre,
             goal_callback=self._on_recentre_goal, cancel_callback=self._on_cancel,
-            callback_group=actions)
+            callback_group=actions, result_timeout=keep)
         self._stream_group = MutuallyExclusiveCallbackGroup()
         self._camera_timer = None
         self._set_camera_rate(self.get_parameter('camera_rate_hz').value)
@@ -145,6 +148,10 @@ class BridgeNode(Node):
         self.declare_parameter('backend', 'sim', ParameterDescriptor(
             description="robot back-end: 'sim' (the simulated arena) or 'cozmo' (Anki SDK)",
             additional_constraints='one of: ' + ', '.join(BACKENDS), read_only=True))
+        self.declare_parameter('result_timeout_s', 10, ParameterDescriptor(
+            description='seconds a finished goal\'s result (its frame) is kept for a client that '
+                        'asks late (rclpy keeps it 900 s by default)',
+            integer_range=[IntegerRange(from_value=1, to_value=3600)], read_only=True))
         self.declare_parameter('layout_file', '', ParameterDescriptor(
             description="arena layout YAML (objects, camera, noise); '' = the paper's arena",
             read_only=True))
