@@ -16,12 +16,12 @@ import time
 from builtin_interfaces.msg import Duration
 from curiosity_common.motor import DISTANCE_BOUNDS_MM, ROTATION_BOUNDS_DEG
 from curiosity_common.ros.node_main import run_node
+from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.topics import (CAMERA_FRAME_ID, CAMERA_TOPIC, EXECUTE_MOTION_ACTION,
                                      GROUND_TRUTH_TOPIC, POSE_TOPIC, RECENTRE_ACTION)
 from curiosity_msgs.action import ExecuteMotion, Recentre
 from curiosity_msgs.msg import GroundTruth, MotorCommand, RobotPose
-from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                SetParametersResult)
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
@@ -42,10 +42,6 @@ IMAGE_QOS = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
                        history=HistoryPolicy.KEEP_LAST)
 GROUND_TRUTH_QOS = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE,
                               history=HistoryPolicy.KEEP_LAST)
-
-
-def _float_range(low, high):
-    return [FloatingPointRange(from_value=float(low), to_value=float(high))]
 
 
 def _seconds(duration):
@@ -151,41 +147,41 @@ class BridgeNode(Node):
         self.declare_parameter('result_timeout_s', 10, ParameterDescriptor(
             description='seconds a finished goal\'s result (its frame) is kept for a client that '
                         'asks late (rclpy keeps it 900 s by default)',
-            integer_range=[IntegerRange(from_value=1, to_value=3600)], read_only=True))
+            integer_range=int_range(1, 3600), read_only=True))
         self.declare_parameter('layout_file', '', ParameterDescriptor(
             description="arena layout YAML (objects, camera, noise); '' = the paper's arena",
             read_only=True))
         self.declare_parameter('seed', 0, ParameterDescriptor(
             description='seed of every random choice of the simulator (drift, noise)',
-            integer_range=[IntegerRange(from_value=0, to_value=2**31 - 1)], read_only=True))
+            integer_range=int_range(0, 2**31 - 1), read_only=True))
         self.declare_parameter('camera_rate_hz', 15.0, ParameterDescriptor(
             description='rate of /cozmo/camera/image_raw, Hz (Cozmo streams ~15); 0 = off',
-            floating_point_range=_float_range(0.0, 60.0)))
+            floating_point_range=float_range(0.0, 60.0)))
         self.declare_parameter('pose_rate_hz', 2.0, ParameterDescriptor(
             description='rate of /cozmo/pose, Hz (also published after every motion)',
-            floating_point_range=_float_range(0.1, 50.0), read_only=True))
+            floating_point_range=float_range(0.1, 50.0), read_only=True))
         self.declare_parameter('recentre_every_n_turns', 5, ParameterDescriptor(
             description='recentre (dock on the cube) after every n-th turn; 0 = never '
                         '(the paper: 5)',
-            integer_range=[IntegerRange(from_value=0, to_value=10000)]))
+            integer_range=int_range(0, 10000)))
         for name, axis, default in (('rotation_bounds_deg', 'rotation_deg', ROTATION_BOUNDS_DEG),
                                     ('distance_bounds_mm', 'distance_mm', DISTANCE_BOUNDS_MM)):
             self.declare_parameter(name, list(default), ParameterDescriptor(
                 description=f'motor bounds of {axis} [low, high]; goals outside are rejected'))
         self.declare_parameter('default_time_allowance_s', 60.0, ParameterDescriptor(
             description='time allowance of a goal that gives 0, seconds',
-            floating_point_range=_float_range(0.1, 3600.0)))
+            floating_point_range=float_range(0.1, 3600.0)))
         self.declare_parameter('time_scale', 0.0, ParameterDescriptor(
             description='sim: 0 = motions are instant; 1 = as long as on the robot',
-            floating_point_range=_float_range(0.0, 10.0), read_only=True))
+            floating_point_range=float_range(0.0, 10.0), read_only=True))
         self.declare_parameter('sim_noise', True, ParameterDescriptor(
             description='sim: lighting and sensor noise on the frames', read_only=True))
         self.declare_parameter('cozmo_exposure_ms', 0.0, ParameterDescriptor(
             description='cozmo: manual camera exposure, ms; 0 = auto exposure',
-            floating_point_range=_float_range(0.0, 100.0), read_only=True))
+            floating_point_range=float_range(0.0, 100.0), read_only=True))
         self.declare_parameter('cozmo_gain', 1.0, ParameterDescriptor(
             description='cozmo: manual camera gain (with cozmo_exposure_ms > 0)',
-            floating_point_range=_float_range(0.0, 4.0), read_only=True))
+            floating_point_range=float_range(0.0, 4.0), read_only=True))
 
     @staticmethod
     def _bounds_problem(name, value):

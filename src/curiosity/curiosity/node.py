@@ -23,9 +23,10 @@ import json
 import threading
 
 from curiosity.messages import tree_message, turn_message
-from curiosity.parameters import agent_config, agent_specs, declare, floats, ints
+from curiosity.parameters import agent_config, agent_specs, declare
 from curiosity_common.ros.action_client import ActionClient
 from curiosity_common.ros.node_main import run_node
+from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.ros.qos import (RUN_INFO_QOS, TREE_PUBLISHER_QOS, TURN_DATA_QOS,
                                       TURN_PUBLISHER_QOS)
 from curiosity_common.run_id import check_run_id, make_run_id
@@ -52,15 +53,15 @@ class CuriosityNode(Node):
             ('mode', 'live', "'live' only: replay is its own node (ros2 run curiosity replay)",
              {}),
             ('turns', 300, 'number of turns of the run (0: run until stopped)',
-             {'integer_range': ints(0, 10**7)}),
+             {'integer_range': int_range(0, 10**7)}),
             ('run_id', '', "the run's id, which names its bag folder; '' = "
              '<UTC time>_<preset>_s<seed>, decided at start', {}),
             ('action_timeout_s', 60.0, 'seconds to wait for the motion action (per try)',
-             {'floating_point_range': floats(0.1, 3600.0)}),
+             {'floating_point_range': float_range(0.1, 3600.0)}),
             ('service_timeout_s', 10.0, 'seconds to wait for perception (per try)',
-             {'floating_point_range': floats(0.1, 3600.0)}),
+             {'floating_point_range': float_range(0.1, 3600.0)}),
             ('retries', 1, 'tries after a time-out before the turn is marked failed',
-             {'integer_range': ints(0, 100)}),
+             {'integer_range': int_range(0, 100)}),
             ('return_to_centre', True, 'ask the bridge to return to the centre after capture',
              {}),
             ('resume_from', '', "a run's bag folder (bags/<run-id>) to rebuild the state from "

@@ -2,21 +2,12 @@
 """The agent's parameters, shared by the live and the replay node: declared once, read once."""
 
 from curiosity_common.motor import DISTANCE_BOUNDS_MM, ROTATION_BOUNDS_DEG
+from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_core.competence import COMPETENCES
 from curiosity_core.config import AgentConfig
 from curiosity_core.presets import PRESET_NAMES, preset_config
 from curiosity_core.split_rules import SPLIT_RULES
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
-
-
-def floats(low, high):
-    """Return a floating_point_range descriptor value."""
-    return [FloatingPointRange(from_value=low, to_value=high)]
-
-
-def ints(low, high):
-    """Return an integer_range descriptor value."""
-    return [IntegerRange(from_value=low, to_value=high, step=1)]
+from rcl_interfaces.msg import ParameterDescriptor
 
 
 def agent_specs():
@@ -26,31 +17,31 @@ def agent_specs():
         ('preset', 'experiment2', 'experiment preset of the paper (competence, split rule): '
          + ', '.join(PRESET_NAMES), {}),
         ('seed', 0, 'the one seed every random choice of the run flows from',
-         {'integer_range': ints(0, 2**31 - 1)}),
+         {'integer_range': int_range(0, 2**31 - 1)}),
         ('rotation_bounds_deg', list(ROTATION_BOUNDS_DEG), 'motor bounds of the rotation, '
          '[min, max] degrees', {}),
         ('distance_bounds_mm', list(DISTANCE_BOUNDS_MM), 'motor bounds of the straight '
          'travel, [min, max] millimetres', {}),
         ('max_points_per_region', defaults.max_points_per_region,
          'a region holding this many points splits when the next one arrives',
-         {'integer_range': ints(2, 100000)}),
+         {'integer_range': int_range(2, 100000)}),
         ('max_depth', defaults.max_depth, 'regions at this depth never split',
-         {'integer_range': ints(0, 64)}),
+         {'integer_range': int_range(0, 64)}),
         ('epsilon', defaults.epsilon, 'probability of sampling a random region at each turn',
-         {'floating_point_range': floats(0.0, 1.0)}),
+         {'floating_point_range': float_range(0.0, 1.0)}),
         ('progress_window', defaults.progress_window,
          'number of latest competences a region\'s learning progress is taken over '
-         '(< max_points_per_region)', {'integer_range': ints(2, 100000)}),
+         '(< max_points_per_region)', {'integer_range': int_range(2, 100000)}),
         ('split_rule', '', "split rule, one of {}; '' = the preset's".format(
             ', '.join(SPLIT_RULES)), {}),
         ('competence', '', "competence, one of {}; '' = the preset's".format(
             ', '.join(COMPETENCES)), {}),
         ('k', defaults.k, 'LWLR: number of nearest motor commands',
-         {'integer_range': ints(1, 1000)}),
+         {'integer_range': int_range(1, 1000)}),
         ('sigma', defaults.sigma, 'LWLR: Gaussian kernel width, in motor units',
-         {'floating_point_range': floats(1e-6, 1e6)}),
+         {'floating_point_range': float_range(1e-6, 1e6)}),
         ('sensory_dim', -1, "sensory vector length; 0 = the first observation's; -1 = the "
-         "preset's", {'integer_range': ints(-1, 100000)}),
+         "preset's", {'integer_range': int_range(-1, 100000)}),
     ]
 
 

@@ -28,10 +28,11 @@ from curiosity_bag.bag_layout import bag_topics, curiosity_typestore, TOPICS
 from curiosity_bag.bag_writer import BagWriter
 from curiosity_bag.run_metadata import encode_run_info, git_revision, package_versions
 from curiosity_common.ros.node_main import run_node
+from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.run_id import check_run_id, make_run_id
 from curiosity_common.topics import RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC
 from curiosity_msgs.msg import GroundTruth, InterestTree, Observation, RunInfo, Turn
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
@@ -88,13 +89,13 @@ class RecorderNode(Node):
             ('run_id', '', "name of the run's bag folder; '' = the run id of the run's RunInfo "
              '(<UTC time>_<preset>_s<seed>)', {}),
             ('split_turns', 100, 'start a new storage file after this many turns (0: never)',
-             {'integer_range': [IntegerRange(from_value=0, to_value=10**7, step=1)]}),
+             {'integer_range': int_range(0, 10**7)}),
             ('split_bytes', 0, 'start a new storage file once one holds this many bytes '
              '(0: never), like ros2 bag record --max-bag-size',
-             {'integer_range': [IntegerRange(from_value=0, to_value=2**62, step=1)]}),
+             {'integer_range': int_range(0, 2**62)}),
             ('log_every_s', 5.0, 'seconds between two progress lines (latest tree, turns '
              'recorded; the first is always logged)',
-             {'floating_point_range': [FloatingPointRange(from_value=0.0, to_value=3600.0)]}),
+             {'floating_point_range': float_range(0.0, 3600.0)}),
         ]
         for name, default, description, extra in specs:
             self.declare_parameter(name, default, ParameterDescriptor(

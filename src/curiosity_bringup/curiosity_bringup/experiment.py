@@ -375,7 +375,7 @@ class Runner:
         return 'done'
 
     def _finish(self, plan, result):
-        from curiosity_report.bag import BagError
+        from curiosity_bag.errors import BagError
         from curiosity_report.cli import write_report
 
         bag = find_bag(plan)

@@ -14,13 +14,10 @@ import json
 import pathlib
 
 from curiosity_bag.bag_reader import RunBag
-from curiosity_bag.errors import BagError
 from curiosity_common.topics import (EVALUATION_TOPIC, GROUND_TRUTH_TOPIC, LEXICON_TOPIC,
                                      TREE_TOPIC, TURN_TOPIC)
 import yaml
 
-# BagError stays importable from here: the experiment runner catches it by this name.
-__all__ = ('BagError', 'read_run', 'Run', 'TruthRecord', 'TurnRecord')
 
 SIDE_FILES = ('run.yaml', 'experiment.yaml')
 READ_TOPICS = (TURN_TOPIC, TREE_TOPIC, GROUND_TRUTH_TOPIC, EVALUATION_TOPIC, LEXICON_TOPIC)

@@ -26,14 +26,14 @@ import sys
 import time
 
 from curiosity_common.ros.node_main import run_node
+from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.ros.qos import LATCHED_QOS, TURN_QOS
 from curiosity_common.topics import (CLASSIFY_SERVICE, EVALUATE_SERVICE, EVALUATION_TOPIC,
                                      GROUND_TRUTH_TOPIC, LABEL_CATEGORY_SERVICE, LEXICON_TOPIC,
                                      TREE_TOPIC, TURN_TOPIC)
 from curiosity_msgs.msg import GroundTruth, InterestTree, Turn
 from curiosity_msgs.srv import Classify, LabelCategory
-from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                SetParametersResult)
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 import rclpy.logging
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -53,14 +53,6 @@ GROUND_TRUTH_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                               history=HistoryPolicy.KEEP_LAST)
 
 TUNABLE = ('negative_ratio', 'min_exemplars', 'test_fraction', 'seed', 'C')
-
-
-def _float_range(low, high):
-    return [FloatingPointRange(from_value=float(low), to_value=float(high))]
-
-
-def _int_range(low, high):
-    return [IntegerRange(from_value=int(low), to_value=int(high), step=1)]
 
 
 class WacNode(Node):
@@ -99,19 +91,19 @@ class WacNode(Node):
     def _declare_parameters(self):
         self.declare_parameter('negative_ratio', 1.0, ParameterDescriptor(
             description='negatives sampled per positive exemplar, nearest categories first',
-            floating_point_range=_float_range(0.1, 50.0)))
+            floating_point_range=float_range(0.1, 50.0)))
         self.declare_parameter('min_exemplars', 2, ParameterDescriptor(
             description='a category with fewer exemplars gets no classifier',
-            integer_range=_int_range(1, 1000)))
+            integer_range=int_range(1, 1000)))
         self.declare_parameter('test_fraction', 0.2, ParameterDescriptor(
             description="share of each category's exemplars held out by the evaluation",
-            floating_point_range=_float_range(0.05, 0.5)))
+            floating_point_range=float_range(0.05, 0.5)))
         self.declare_parameter('seed', 0, ParameterDescriptor(
             description='seed of every random choice (negatives, split, shuffled baseline)',
-            integer_range=_int_range(0, 2**31 - 1)))
+            integer_range=int_range(0, 2**31 - 1)))
         self.declare_parameter('C', 1.0, ParameterDescriptor(
             description='inverse L2 regularisation strength of each logistic regression',
-            floating_point_range=_float_range(1e-4, 1e4)))
+            floating_point_range=float_range(1e-4, 1e4)))
         self.declare_parameter('lexicon_file', '', ParameterDescriptor(
             description='JSON (or YAML) file the words are loaded from at start and saved to '
                         'after each label; empty = words kept in memory and on the topic only',
