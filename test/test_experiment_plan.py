@@ -4,7 +4,8 @@
 import re
 
 from curiosity_bringup.experiment_plan import (BAG_TOPICS, Checkpoints, commands, make_plan,
-                                               perception_for, unique_run_id)
+                                               OUR_PERCEPTION, OUR_WAC, parse_overrides,
+                                               perception_for, shipped_layouts, unique_run_id)
 import pytest
 
 
@@ -63,3 +64,52 @@ def test_commands(tmp_path):
 def test_bad_plans(preset, seed, turns, tmp_path):
     with pytest.raises(ValueError):
         make_plan(preset, seed, turns, tmp_path, 'x.yaml')
+
+
+def test_the_layout_reaches_the_bridge(tmp_path):
+    plan = make_plan('experiment2', 0, 5, tmp_path, 'x.yaml', run_id='r1')
+    assert plan.layout == ''
+    assert not any('layout_file' in a for a in dict(commands(plan))['bridge'])
+    layout = tmp_path / 'one_cat.yaml'
+    layout.write_text('objects:\n  - name: cat\n    look: cat\n    bearing_deg: 0\n'
+                      '    distance_mm: 200\n    size_mm: [80, 95]\n')
+    plan = make_plan('experiment2', 0, 5, tmp_path, 'x.yaml', run_id='r1', layout=str(layout))
+    assert f'layout_file:={layout.resolve()}' in dict(commands(plan))['bridge']
+    # A shipped arena by name.
+    paper = make_plan('experiment2', 0, 5, tmp_path, 'x.yaml', layout='paper_arena').layout
+    assert paper.endswith('paper_arena.yaml') and paper in map(str, shipped_layouts().values())
+
+
+@pytest.mark.parametrize('content, message', [
+    (None, 'neither a file nor a shipped arena'),
+    ('objects:\n  - name: cat\n    look: dragon\n', 'objects[0].look'),
+])
+def test_a_bad_layout_is_refused_before_anything_starts(tmp_path, content, message):
+    layout = tmp_path / 'bad.yaml'
+    if content is not None:
+        layout.write_text(content)
+    with pytest.raises(ValueError, match=re.escape(message)):
+        make_plan('experiment2', 0, 5, tmp_path, 'x.yaml', layout=str(layout))
+
+
+def test_set_overrides_reach_their_node_last(tmp_path):
+    overrides = parse_overrides(['perception.positional_features=true', 'wac.C=0.5',
+                                 'curiosity.epsilon=0.2', 'wac.negatives=all'])
+    assert overrides == {'perception': {'positional_features': True},
+                         'wac': {'C': 0.5, 'negatives': 'all'}, 'curiosity': {'epsilon': 0.2}}
+    plan = make_plan('experiment2', 0, 5, tmp_path, 'x.yaml', overrides=overrides)
+    argv = dict(commands(plan))
+    assert argv['perception'][-2:] == ['-p', 'positional_features:=true']
+    assert argv['wac'][-4:] == ['-p', 'C:=0.5', '-p', 'negatives:=all']
+    assert argv['curiosity'][-2:] == ['-p', 'epsilon:=0.2']
+    for bad in ('nodot=1', 'camera.x=1', 'wac.C', 'wac.=1'):
+        with pytest.raises(ValueError, match='NODE.NAME=VALUE'):
+            parse_overrides([bad])
+
+
+def test_our_preset_is_experiment2_plus_its_options_and_the_papers_are_not(tmp_path):
+    ours = make_plan('experiment2_grounding', 0, 5, tmp_path, 'x.yaml')
+    paper = make_plan('experiment2', 0, 5, tmp_path, 'x.yaml')
+    assert ours.perception == {**paper.perception, **OUR_PERCEPTION}
+    assert ours.wac == OUR_WAC and paper.wac == {}
+    assert dict(commands(paper))['wac'][-3:] == ['--ros-args', '-p', 'seed:=0']

@@ -7,7 +7,8 @@ with its log in the run folder, on a ROS_DOMAIN_ID of its own with discovery kep
 shows the progress from /curiosity/turn; after the last turn asks /grounding/evaluate (when the
 wac node serves it); stops every process it started by pid (SIGINT, then SIGTERM and SIGKILL
 after a time-out), also on Ctrl-C; then writes the report from the bag and prints where it is.
-`--all` runs the four presets in a row and writes their comparison.
+`--all` runs the paper's four presets in a row and writes their comparison; `--layout` picks the
+arena (a file or a shipped name); `--set NODE.NAME=VALUE` sets one node's parameter.
 """
 
 import argparse
@@ -22,11 +23,11 @@ import time
 import yaml
 
 from curiosity_bringup.experiment_plan import (Checkpoints, commands, default_domain_id,
-                                               DOMAIN_BASE, DOMAIN_SPAN, make_plan, RECORDERS,
-                                               unique_run_id)
+                                               DOMAIN_BASE, DOMAIN_SPAN, make_plan,
+                                               parse_overrides, RECORDERS, unique_run_id)
 from curiosity_common.status import STATUS_OK
 from curiosity_common.topics import EVALUATE_SERVICE, TURN_TOPIC
-from curiosity_core.presets import PRESET_NAMES
+from curiosity_core.presets import PAPER_PRESET_NAMES, PRESET_NAMES
 
 STOP_TIMEOUT_S = 10.0       # SIGINT -> SIGTERM
 KILL_TIMEOUT_S = 3.0        # SIGTERM -> SIGKILL
@@ -259,6 +260,8 @@ class Runner:
                       run_id=plan.run_id, domain_id=self.domain_id, notes=list(plan.notes),
                       detector=plan.perception['detector'],
                       embedder=plan.perception['embedder'], recorder=plan.recorder,
+                      layout=plan.layout or 'paper_arena (the default)',
+                      wac=dict(plan.wac), overrides=dict(plan.overrides),
                       started=time.strftime('%Y-%m-%d %H:%M:%S'), interrupted=False)
         print(f'experiment {plan.preset}, seed {plan.seed}, {plan.turns} turns: run '
               f'{plan.run_id}, ROS_DOMAIN_ID {self.domain_id}, logs in {plan.logs}/')
@@ -425,13 +428,20 @@ def _parser():
     parser.add_argument('--preset', default='experiment2', choices=PRESET_NAMES,
                         help='experiment preset (default experiment2)')
     parser.add_argument('--all', action='store_true',
-                        help='run the four presets in a row and compare them')
+                        help="run the paper's four presets in a row and compare them")
     parser.add_argument('--turns', type=int, default=300, help='turns per run (default 300)')
     parser.add_argument('--seed', type=int, default=0, help='the seed of the run (default 0)')
     parser.add_argument('--out', default='bags', help='folder of the run bags (default bags/)')
     parser.add_argument('--domain-id', type=int, default=None,
                         help=f'ROS_DOMAIN_ID of the run (default {default_domain_id()}: '
                         'derived from this process id)')
+    parser.add_argument('--layout', default='',
+                        help="the arena: a layout YAML file, or the name of a shipped one "
+                        "(e.g. close_pair; default: the paper's arena)")
+    parser.add_argument('--set', action='append', default=[], metavar='NODE.NAME=VALUE',
+                        help='a parameter of one node past its preset, e.g. '
+                        'perception.positional_features=true (repeatable; NODE one of '
+                        'recorder, wac, bridge, perception, curiosity)')
     parser.add_argument('--embedder', default='',
                         help="perception embedder instead of the preset's (e.g. presence)")
     parser.add_argument('--recorder', default='node', choices=RECORDERS,
@@ -456,10 +466,15 @@ def main(argv=None):
     recorder = args.recorder
     checkpoints = Checkpoints(args.clip_model, args.sam_checkpoint, args.dinov2_model,
                               args.yolo_cfg, args.yolo_weights)
-    presets = list(PRESET_NAMES) if args.all else [args.preset]
+    presets = list(PAPER_PRESET_NAMES) if args.all else [args.preset]
     try:
+        overrides = parse_overrides(args.set)
         plans = [make_plan(p, args.seed, args.turns, args.out, config / f'{p}.yaml',
-                           checkpoints, args.embedder, recorder) for p in presets]
+                           checkpoints, args.embedder, recorder, layout=args.layout,
+                           overrides=overrides)
+                 for p in presets]
+        for plan in plans:
+            commands(plan)          # refuses what cannot be run, before anything starts
     except ValueError as error:
         print(f'experiment: {error}', file=sys.stderr)
         return 2

@@ -16,6 +16,11 @@ curiosity_core.presets):
 | experiment1 | YOLO + CLIP+       | threshold detector, efficientnet |
 | experiment2 | YOLO + CLIP+       | threshold detector, efficientnet |
 | experiment3 | SAM + DINOv2       | threshold detector, efficientnet |
+
+Ours, experiment2_grounding: experiment 2's perception plus OUR_PERCEPTION, and the wac node
+with OUR_WAC (every other preset runs wac with its defaults, the paper's protocol).
+
+`--set NODE.NAME=VALUE` overrides (any node's parameter) come last, after the preset's.
 """
 
 from dataclasses import dataclass, field
@@ -29,6 +34,11 @@ from curiosity_core.presets import PRESET_NAMES
 # The recorder's contract: the topics every run bag holds.
 BAG_TOPICS = tuple(TOPICS)
 RECORDERS = ('node', 'bag')
+NODES = ('recorder', 'wac', 'bridge', 'perception', 'curiosity')
+# The options of ours (experiment2_grounding), chosen by a sweep on development seeds:
+# docs/grounding.md says which sweep and what each option gave.
+OUR_PERCEPTION = dict(positional_features=True, nothing_seen='embed_frame')
+OUR_WAC = dict(scale_features=True, select_C='cv', negatives='mix', confidence='calibrated')
 # Domains the runner picks from when none is given: clear of 0 (users' default) and of the
 # tests' 100-199; Fast DDS accepts up to 232.
 DOMAIN_BASE, DOMAIN_SPAN = 200, 32
@@ -58,6 +68,9 @@ class Plan:
     perception: dict                              # perception parameters
     notes: list = field(default_factory=list)     # fallbacks, said in the output and report
     recorder: str = 'node'
+    layout: str = ''                              # the arena's layout file ('' = the paper's)
+    wac: dict = field(default_factory=dict)       # wac parameters past its defaults
+    overrides: dict = field(default_factory=dict)  # {node: {name: value}} from --set
 
     @property
     def bag(self):
@@ -85,7 +98,7 @@ def perception_for(preset, checkpoints, embedder=''):
                      "--yolo-weights): perception runs the 'threshold' detector instead.")
     if preset == 'baseline':
         params['embedder'] = 'presence'
-    elif preset in ('experiment1', 'experiment2'):
+    elif preset in ('experiment1', 'experiment2', 'experiment2_grounding'):
         if c.clip_model:
             params.update(embedder='clip', clip_model=c.clip_model)
         else:
@@ -102,12 +115,70 @@ def perception_for(preset, checkpoints, embedder=''):
         else:
             notes.append('DINOv2 needs a local checkpoint (--dinov2-model): perception runs its '
                          "default embedder 'efficientnet' instead.")
+    if preset == 'experiment2_grounding':
+        params.update(OUR_PERCEPTION)
     if embedder and embedder != params['embedder']:
         notes = [n for n in notes if 'embedder' not in n]
         notes.append(f"Embedder '{embedder}' asked for (--embedder) instead of the preset's "
                      f"'{params['embedder']}'.")
         params['embedder'] = embedder
     return params, notes
+
+
+def shipped_layouts():
+    """Return {name: path} of the arenas the bridge ships (its config/ folder)."""
+    from cozmo_bridge.sim.layout import default_layout_path
+    folder = default_layout_path().parent
+    return {path.stem: path for path in sorted(folder.glob('*.yaml'))}
+
+
+def resolve_layout(layout):
+    """
+    Return the absolute path of a layout: a file, or the name of a shipped arena.
+
+    The file is read and checked here (with the bridge's own parser), so that a mistake in it
+    stops the runner before any process starts; raises ValueError naming the problem.
+    """
+    from cozmo_bridge.sim.layout import LayoutError, load_layout
+    if not layout:
+        return ''
+    path = pathlib.Path(layout)
+    shipped = shipped_layouts()
+    if not path.is_file() and layout in shipped:
+        path = shipped[layout]
+    elif not path.is_file():
+        raise ValueError(f"layout '{layout}' is neither a file nor a shipped arena "
+                         f"({', '.join(shipped)})")
+    path = path.resolve()
+    try:
+        load_layout(path)
+    except LayoutError as error:
+        raise ValueError(str(error)) from None
+    return str(path)
+
+
+def parse_overrides(items):
+    """
+    Return {node: {name: value}} of --set NODE.NAME=VALUE items; ValueError when malformed.
+
+    VALUE is read as a YAML scalar (true, 3, 0.5, text), as `ros2 param set` reads it.
+    """
+    import yaml
+    out = {}
+    for item in items:
+        target, sep, text = item.partition('=')
+        node, dot, name = target.partition('.')
+        if not sep or not dot or not name or node not in NODES:
+            raise ValueError(f"--set '{item}': expected NODE.NAME=VALUE with NODE one of "
+                             f"{', '.join(NODES)}")
+        try:
+            value = yaml.safe_load(text) if text else ''
+        except yaml.YAMLError:
+            value = text
+        if isinstance(value, (dict, list)) or value is None:
+            value = text
+        out.setdefault(node, {})[name] = value
+    return out
 
 
 def unique_run_id(out, run_id):
@@ -125,8 +196,8 @@ def default_domain_id(pid=None):
 
 
 def make_plan(preset, seed, turns, out, params_file, checkpoints=None, embedder='',
-              recorder='node', run_id=None):
-    """Return the Plan of one run; ValueError on a bad preset, seed or turn count."""
+              recorder='node', run_id=None, layout='', overrides=None):
+    """Return the Plan of one run; ValueError on a bad preset, seed, turn count or layout."""
     if preset not in PRESET_NAMES:
         raise ValueError(f"preset '{preset}' is not one of {', '.join(PRESET_NAMES)}")
     if seed < 0 or turns < 1:
@@ -134,7 +205,10 @@ def make_plan(preset, seed, turns, out, params_file, checkpoints=None, embedder=
     params, notes = perception_for(preset, checkpoints or Checkpoints(), embedder)
     return Plan(preset=preset, seed=seed, turns=turns, out=pathlib.Path(out),
                 run_id=run_id or make_run_id(preset, seed), params_file=str(params_file),
-                perception=params, notes=notes, recorder=recorder)
+                perception=params, notes=notes, recorder=recorder,
+                layout=resolve_layout(layout),
+                wac=dict(OUR_WAC) if preset == 'experiment2_grounding' else {},
+                overrides=dict(overrides or {}))
 
 
 def _ros_args(params):
@@ -153,13 +227,21 @@ def commands(plan):
     else:
         recorder = ['ros2', 'run', 'curiosity_bag', 'recorder', *_ros_args(
             dict(bag_root=str(plan.out)))]
+    extra = {node: _ros_args(values)[1:] for node, values in plan.overrides.items()}
+    if plan.recorder == 'bag' and extra.get('recorder'):
+        raise ValueError("--set recorder.*: the 'bag' recorder (`ros2 bag record`) has no "
+                         'parameters')
+    layout = {'layout_file': plan.layout} if plan.layout else {}
     return [
-        ('recorder', recorder),
-        ('wac', ['ros2', 'run', 'grounding', 'wac', *_ros_args(dict(seed=plan.seed))]),
-        ('bridge', ['ros2', 'run', 'cozmo_bridge', 'bridge',
-                    *_ros_args(dict(backend='sim', seed=plan.seed))]),
-        ('perception', ['ros2', 'run', 'perception', 'perception', *_ros_args(plan.perception)]),
+        ('recorder', recorder + extra.get('recorder', [])),
+        ('wac', ['ros2', 'run', 'grounding', 'wac', *_ros_args(dict(seed=plan.seed, **plan.wac)),
+                 *extra.get('wac', [])]),
+        ('bridge', ['ros2', 'run', 'cozmo_bridge', 'bridge', *_ros_args(dict(
+            backend='sim', seed=plan.seed, **layout)), *extra.get('bridge', [])]),
+        ('perception', ['ros2', 'run', 'perception', 'perception', *_ros_args(plan.perception),
+                        *extra.get('perception', [])]),
         ('curiosity', ['ros2', 'run', 'curiosity', 'curiosity', '--ros-args',
                        '--params-file', plan.params_file, '-p', f'seed:={plan.seed}',
-                       '-p', f'turns:={plan.turns}', '-p', f'run_id:={plan.run_id}']),
+                       '-p', f'turns:={plan.turns}', '-p', f'run_id:={plan.run_id}',
+                       *extra.get('curiosity', [])]),
     ]
