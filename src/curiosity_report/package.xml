@@ -10,6 +10,7 @@
   <exec_depend>curiosity_common</exec_depend>
   <exec_depend>curiosity_bag</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>

@@ -5,8 +5,13 @@ One run's bag as the report's plain records: a thin conversion over curiosity_ba
 RunBag checks the folder (metadata, bag format version, storage files) and decodes the
 messages with the definitions stored in the bag; this module only flattens the topics the
 report reads (curiosity_common.topics: turns, interest-tree snapshots, ground truth, the WAC
-lexicon and evaluation) into TurnRecord / TruthRecord / Run. The run's parameters are
-RunBag.info, with run.yaml / experiment.yaml beside the bag merged over them.
+lexicon and evaluation, the frames) into TurnRecord / TruthRecord / Run. The run's parameters
+are RunBag.info, with run.yaml / experiment.yaml beside the bag merged over them; the arena is
+RunBag.arena (None for a bag recorded before /cozmo/arena).
+
+Frames pair with their turn by header stamp (the curiosity node stamps each /curiosity/frame with
+its Turn's stamp) and are kept only as small thumbnails, for the contact sheet: one read of the
+bag, and a few MB of memory for a 300-turn run.
 """
 
 from dataclasses import dataclass, field
@@ -14,13 +19,20 @@ import json
 import pathlib
 
 from curiosity_bag.bag_reader import RunBag
-from curiosity_common.topics import (EVALUATION_TOPIC, GROUND_TRUTH_TOPIC, LEXICON_TOPIC,
-                                     TREE_TOPIC, TURN_TOPIC)
+from curiosity_bag.errors import BagError
+from curiosity_common.topics import (EVALUATION_TOPIC, FRAME_TOPIC, GROUND_TRUTH_TOPIC,
+                                     LEXICON_TOPIC, TREE_TOPIC, TURN_TOPIC)
+import cv2
+import numpy as np
 import yaml
 
 
 SIDE_FILES = ('run.yaml', 'experiment.yaml')
-READ_TOPICS = (TURN_TOPIC, TREE_TOPIC, GROUND_TRUTH_TOPIC, EVALUATION_TOPIC, LEXICON_TOPIC)
+READ_TOPICS = (TURN_TOPIC, TREE_TOPIC, GROUND_TRUTH_TOPIC, EVALUATION_TOPIC, LEXICON_TOPIC,
+               FRAME_TOPIC)
+THUMBNAIL_WIDTH = 160           # px at most: a 320 x 240 frame is kept at half size
+CHANNELS = {'rgb8': (3, False), 'bgr8': (3, True), 'rgba8': (4, False), 'bgra8': (4, True),
+            'mono8': (1, False)}
 
 
 @dataclass
@@ -74,6 +86,8 @@ class Run:
     topics: dict = field(default_factory=dict)          # topic -> (type, message count)
     metadata: dict = field(default_factory=dict)        # RunBag.info + side files, merged
     problems: list = field(default_factory=list)        # what could not be used, said
+    arena: object = None                                 # RunBag.arena: a dict, or None
+    frames: dict = field(default_factory=dict)          # turn index -> RGB thumbnail (uint8)
 
     @property
     def name(self):
@@ -169,15 +183,67 @@ def _json(text, what, problems):
         return None
 
 
+def thumbnail(image, width=THUMBNAIL_WIDTH):
+    """
+    Return a sensor_msgs/Image (rosbags message) as a small RGB uint8 array.
+
+    Raises ValueError naming what is wrong for an encoding or a size it cannot read.
+    """
+    encoding = str(image.encoding)
+    if encoding not in CHANNELS:
+        raise ValueError(f'encoding {encoding!r} is not one of {sorted(CHANNELS)}')
+    channels, reverse = CHANNELS[encoding]
+    height, cols, step = int(image.height), int(image.width), int(image.step)
+    data = np.asarray(image.data, np.uint8)
+    if height < 1 or cols < 1 or step < cols * channels or data.size < height * step:
+        raise ValueError(f'{cols} x {height} px, step {step}: {data.size} bytes do not fit')
+    pixels = data[:height * step].reshape(height, step)[:, :cols * channels]
+    pixels = pixels.reshape(height, cols, channels)
+    if channels == 1:
+        pixels = np.repeat(pixels, 3, axis=2)
+    pixels = pixels[:, :, 2::-1] if reverse else pixels[:, :, :3]
+    # An integer factor: INTER_AREA then averages whole blocks of pixels (no aliasing, less
+    # sensor noise) on OpenCV's fast path, about 0.1 ms a frame.
+    factor = max(1, -(-cols // width))
+    size = (max(1, cols // factor), max(1, height // factor))
+    return cv2.resize(np.ascontiguousarray(pixels), size, interpolation=cv2.INTER_AREA)
+
+
+def _stamp_key(stamp):
+    return (int(stamp.sec), int(stamp.nanosec))
+
+
+def _arena(bag, problems):
+    # getattr: a curiosity_bag older than /cozmo/arena has no RunBag.arena.
+    try:
+        arena = getattr(bag, 'arena', None)
+        arena = arena() if callable(arena) else arena
+    except (BagError, ValueError, KeyError, TypeError) as error:
+        problems.append(f'/cozmo/arena: cannot be read ({error}); the chance level is '
+                        "estimated from the run's turns")
+        return None
+    if arena is not None and not isinstance(arena, dict):
+        problems.append(f'/cozmo/arena: a {type(arena).__name__}, not a dict; left out')
+        return None
+    return arena
+
+
 def read_run(path):
     """Read the run bag at path (a rosbag2 folder); raise BagError when it cannot be read."""
     bag = RunBag(path)
     run = Run(path=bag.path, topics=_topic_counts(bag.path),
               metadata=_side_metadata(bag.path, bag.info))
     last_tree = None
+    turn_stamps, frames, bad_frames = {}, {}, []
     for topic, log_time, msg in bag.messages(READ_TOPICS):
         if topic == TURN_TOPIC:
             run.turns.append(_turn(msg, log_time))
+            turn_stamps.setdefault(_stamp_key(msg.header.stamp), int(msg.index))
+        elif topic == FRAME_TOPIC:
+            try:
+                frames.setdefault(_stamp_key(msg.header.stamp), thumbnail(msg))
+            except ValueError as error:
+                bad_frames.append(str(error))
         elif topic == TREE_TOPIC:
             run.tree_count += 1
             if last_tree is None or msg.turn_index >= last_tree.turn_index:
@@ -191,4 +257,13 @@ def read_run(path):
     if last_tree is not None:
         run.tree = _tree(last_tree)
     run.turns.sort(key=lambda t: t.index)
+    run.frames = {turn_stamps[key]: image for key, image in frames.items()
+                  if key in turn_stamps}
+    if bad_frames:
+        run.problems.append(f'{len(bad_frames)} {FRAME_TOPIC} frames cannot be shown '
+                            f'({bad_frames[0]}); the contact sheet leaves them out')
+    if frames and not run.frames:
+        run.problems.append(f'no {FRAME_TOPIC} frame carries the stamp of a turn: the contact '
+                            'sheet is empty')
+    run.arena = _arena(bag, run.problems)
     return run

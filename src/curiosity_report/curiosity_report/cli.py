@@ -2,7 +2,8 @@
 """
 `ros2 run curiosity_report report BAG [BAG ...]`: the report of each run from its bag alone.
 
-Writes BAG/report/index.md with its PNG figures and metrics.json; given several bags, also a
+Writes BAG/report/index.md with its PNG figures (grid, polar, progress, object share, arena,
+confusion, reliability, categories) and metrics.json; given several bags, also a
 comparison page (--compare-out, default the first bag's parent folder / comparison). Each run
 is read, analysed once, then drawn and written from that one analysis.
 """
@@ -16,7 +17,8 @@ import sys
 from curiosity_bag.errors import BagError
 
 from .bag import read_run
-from .figures import comparison_plot, grid_plot, object_share_plot, polar_plot, progress_plot
+from .figures import (arena_plot, comparison_plot, confusion_plot, contact_sheet_plot,
+                      grid_plot, object_share_plot, polar_plot, progress_plot, reliability_plot)
 from .metrics import analyse
 from .page import comparison_page, run_page
 
@@ -31,11 +33,23 @@ def write_report(bag, out=None, notes=()):
     polar_plot(analysis, out / 'polar.png')
     progress_plot(analysis, out / 'progress.png')
     object_share_plot(analysis, out / 'object_share.png')
+    arena_plot(analysis, out / 'arena.png')
+    confusion_plot(analysis, out / 'confusion.png')
+    reliability_plot(analysis, out / 'reliability.png')
+    contact_sheet_plot(analysis, out / 'categories.png')
     page = out / 'index.md'
     page.write_text(run_page(analysis, notes))
+    arena = analysis.arena
     (out / 'metrics.json').write_text(json.dumps(
         dict(run=run.name, preset=run.metadata.get('preset'), metrics=analysis.metrics,
-             leaves=analysis.alignment['leaves']),
+             leaves=analysis.alignment['leaves'],
+             # Per object: chance (arena or estimate) and share of turns; beside the metrics,
+             # whose keys are the same for every arena.
+             arena=dict(source=arena['source'] if arena else None,
+                        sha256=arena['sha256'] if arena else None,
+                        chance_source=analysis.metrics['object_view_chance_source'],
+                        object_chance=analysis.object_chance,
+                        object_turn_share=analysis.object_turns)),
         indent=1, sort_keys=True, default=float))
     return page, analysis.metrics
 

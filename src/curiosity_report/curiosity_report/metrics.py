@@ -12,27 +12,43 @@ figures and the page draw (labels, leaves, bounds, view map, rolling shares).
   chance, 1 = leaves are exactly the objects), which, unlike purity, does not reward many
   small leaves.
 - Concentration on objects: share of turns that saw an object against the share of the motor
-  space where an object is in view (the chance level of uniform sampling). The latter is
-  estimated from the run's own ground truth: each cell of a 1 deg x 5 mm grid takes the label
-  of the nearest turn in (rotation, distance), both scaled to [0, 1], the rotation periodic.
+  space where an object is in view (the chance level of uniform sampling). That chance level
+  (object_view_chance) is the arena's own when the bag records it (/cozmo/arena: the bridge's
+  simulator ground truth over a uniform grid of motor commands, the same for every run in that
+  arena); for older bags, or a real robot's, it is estimated from the run's own ground truth
+  (object_space_share): each cell of a 1 deg x 5 mm grid takes the label of the nearest turn in
+  (rotation, distance), both scaled to [0, 1], the rotation periodic -- an estimate that moves
+  with where the robot went.
+- WAC: the evaluation's accuracies with their 95 % intervals, its calibration (expected
+  calibration error, reliability bins, AUROC of confidence for right vs wrong, accuracy at 80 %
+  coverage) and confusion matrices, taken from the evaluation JSON where it has them (a field
+  an older wac did not write is None: "not measured"); the mean confidence of right and wrong
+  predictions, and the confusion matrices when absent, from its held-out predictions.
+- Contact sheets: per category (leaf), up to 8 of its turns evenly spread, whose frames show
+  what the category holds.
 - Learning progress, categories, exemplars per category, throughput, and where a turn's time
   goes (motion, perception, model: the Turn's stage times, when filled).
 """
 
 from dataclasses import dataclass, field
+import math
+import pathlib
 
 from curiosity_common.ground_truth import NONE, object_in_view
 from curiosity_common.motor import MOTOR_BOUNDS
 from curiosity_common.status import STATUS_OK
 import numpy as np
 from scipy.spatial import cKDTree
-from sklearn.metrics import adjusted_mutual_info_score, normalized_mutual_info_score
+from sklearn.metrics import (adjusted_mutual_info_score, confusion_matrix,
+                             normalized_mutual_info_score)
 
 from .ground_truth import pair_truths
 
 GRID_STEP = (1.0, 5.0)          # deg, mm
 ROLLING_WINDOW = 30
 PROGRESS_WINDOW = 20            # turns in the progress figure's running mean
+SHEET_FRAMES = 8                # frames per category on the contact sheet
+ARENA_SIZE_MM = (762.0, 508.0)  # the simulator's default arena (a layout without `arena`)
 
 
 @dataclass(frozen=True)
@@ -60,6 +76,13 @@ class RunAnalysis:
     progress_mean: object       # that running mean, aligned on ok[progress_window - 1:]
     metrics: dict               # the table's values (metrics.json)
     notes: list = field(default_factory=list)   # what the page should say about the data
+    arena: object = None        # arena_summary(): the layout's objects, its chance; or None
+    object_chance: dict = field(default_factory=dict)   # object -> chance share (per source)
+    object_turns: dict = field(default_factory=dict)    # object -> share of labelled turns
+    confusion: object = None    # {'labels', 'names', 'matrix', 'source'} of categories, or None
+    object_confusion: object = None     # the same over objects, or None
+    reliability: object = None  # [{low, high, count, mean_confidence, accuracy}] or None
+    sheet: list = field(default_factory=list)   # contact_sheet() rows
 
 
 def leaves(tree):
@@ -164,6 +187,43 @@ def _share(values):
     return float(np.mean(values)) if values else None
 
 
+def finite(value):
+    """Return value as a float when it is a finite number (not a bool), else None."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.number)):
+        return None
+    value = float(value)
+    return value if math.isfinite(value) else None
+
+
+def interval(value):
+    """Return (low, high) of a [low, high] list or a {'low', 'high'} dict; (None, None) else."""
+    if isinstance(value, dict):
+        value = (value.get('low'), value.get('high'))
+    if isinstance(value, (list, tuple)) and len(value) == 2:
+        low, high = finite(value[0]), finite(value[1])
+        if low is not None and high is not None:
+            return low, high
+    return None, None
+
+
+def _share_field(value):
+    # nothing_seen_to_object: a share, or {'share': ..., 'count': ...}.
+    return finite(value.get('share')) if isinstance(value, dict) else finite(value)
+
+
+def mean_confidence(predictions):
+    """Return (mean confidence of right predictions, of wrong ones): exact category match."""
+    right, wrong = [], []
+    for row in predictions or []:
+        if not isinstance(row, dict):
+            continue
+        confidence = finite(row.get('confidence'))
+        if confidence is None or row.get('actual') is None:
+            continue
+        (right if row.get('predicted') == row.get('actual') else wrong).append(confidence)
+    return (float(np.mean(right)) if right else None, float(np.mean(wrong)) if wrong else None)
+
+
 def _evaluation_summary(evaluation):
     if not isinstance(evaluation, dict):
         return {}
@@ -174,7 +234,230 @@ def _evaluation_summary(evaluation):
                wac_same_object_accuracy=evaluation.get('same_object_accuracy'),
                wac_random_baseline=evaluation.get('random_baseline'),
                wac_shuffled_exact_accuracy=evaluation.get('shuffled_exact_accuracy'))
+    for name in ('exact_accuracy', 'same_object_accuracy'):
+        low, high = interval(evaluation.get(f'{name}_ci'))
+        out[f'wac_{name}_ci_low'], out[f'wac_{name}_ci_high'] = low, high
+    for name in ('expected_calibration_error', 'auroc_right_vs_wrong',
+                 'accuracy_at_80_coverage'):
+        out[f'wac_{name}'] = finite(evaluation.get(name))
+    out['wac_nothing_seen_to_object'] = _share_field(evaluation.get('nothing_seen_to_object'))
+    right, wrong = mean_confidence(evaluation.get('predictions'))
+    out.update(wac_mean_confidence_right=right, wac_mean_confidence_wrong=wrong)
     return out
+
+
+def _where(obj):
+    if obj.get('position_mm') is not None:
+        x, y = obj['position_mm']
+        return f'at ({x:.0f}, {y:.0f}) mm'
+    return f"bearing {obj['bearing_deg']:.0f} deg, {obj['distance_mm']:.0f} mm"
+
+
+def _layout_object(raw):
+    # The layout file's object entry -> where it stands and faces (the bridge's rules: a
+    # position or a bearing and distance; facing the centre unless facing_deg says otherwise).
+    if raw.get('position_mm') is not None:
+        x, y = (float(v) for v in raw['position_mm'])
+    else:
+        bearing, distance = float(raw['bearing_deg']), float(raw['distance_mm'])
+        x, y = distance * math.cos(math.radians(bearing)), distance * math.sin(
+            math.radians(bearing))
+    facing = raw.get('facing_deg')
+    facing = math.degrees(math.atan2(-y, -x)) if facing is None else float(facing)
+    width, height = (float(v) for v in raw['size_mm'])
+    return dict(name=str(raw['name']), look=str(raw.get('look', '')), position=(x, y),
+                facing_deg=facing, size_mm=(width, height), where=_where(raw),
+                image=str(raw.get('image') or ''), marker=bool(raw.get('marker', False)))
+
+
+def arena_summary(arena, notes=None):
+    """
+    Return what the report shows of a bag's arena (RunBag.arena), or None without one.
+
+    {'source', 'file', 'sha256', 'size_mm', 'objects': [{name, look, position, facing_deg,
+    size_mm, where, image, marker}], 'chance' (finite or None), 'object_shares', 'grid'}. An
+    object entry the report cannot place is left out and said in notes.
+    """
+    if not isinstance(arena, dict):
+        return None
+    layout = arena.get('layout') if isinstance(arena.get('layout'), dict) else {}
+    size = (layout.get('arena') or {}).get('size_mm') if isinstance(
+        layout.get('arena'), dict) else None
+    try:
+        size = tuple(float(v) for v in size) if size is not None else ARENA_SIZE_MM
+        if len(size) != 2:
+            raise ValueError
+    except (TypeError, ValueError):
+        if notes is not None:
+            notes.append(f'The arena layout\'s arena.size_mm {size!r} is not [x, y]: drawn '
+                         'at the default size.')
+        size = ARENA_SIZE_MM
+    objects = []
+    for i, raw in enumerate(layout.get('objects') or []):
+        try:
+            objects.append(_layout_object(raw))
+        except (KeyError, TypeError, ValueError, AttributeError) as error:
+            if notes is not None:
+                notes.append(f'Arena layout object {i + 1} cannot be placed '
+                             f'({type(error).__name__}: {error}): left out of the arena figure.')
+    shares = arena.get('object_shares')
+    shares = {str(k): finite(v) for k, v in shares.items()} if isinstance(shares, dict) else {}
+    source = str(arena.get('source') or '')
+    return dict(source=source, file=pathlib.PurePath(source).name if source else '',
+                sha256=str(arena.get('sha256') or ''), size_mm=size, objects=objects,
+                chance=finite(arena.get('object_in_view_share')),
+                object_shares={k: v for k, v in shares.items() if v is not None},
+                grid=arena.get('grid') if isinstance(arena.get('grid'), dict) else {})
+
+
+def view_chance(arena, grid):
+    """
+    Return (chance, source, {object: chance}): the share of the motor space seeing an object.
+
+    source 'arena': the bag's recorded arena (its simulator ground truth over a grid of motor
+    commands); 'turns': estimated from the run's turns (view_map), for a bag without a finite
+    arena share; None when neither is there.
+    """
+    if arena is not None and arena['chance'] is not None:
+        return arena['chance'], 'arena', dict(arena['object_shares'])
+    if grid is None:
+        return None, None, {}
+    names = grid[2]
+    per_object = {str(n): float(np.mean(names == n)) for n in np.unique(names) if n != NONE}
+    return float(np.mean(names != NONE)), 'turns', per_object
+
+
+def category_objects(evaluation, alignment):
+    """Return {category id: majority object}: the WAC evaluation's, else the report's leaves."""
+    out = {r['category_id']: r['label'] for r in alignment['leaves'] if r['label']}
+    for row in (evaluation or {}).get('categories') or []:
+        if isinstance(row, dict) and row.get('category_id') is not None and row.get('object'):
+            out[int(row['category_id'])] = str(row['object'])
+    return out
+
+
+def _given_matrix(value, what, notes):
+    if value is None:
+        return None
+    try:
+        labels = list(value['labels'])
+        matrix = np.asarray(value['matrix'], float)
+        if matrix.shape != (len(labels), len(labels)) or not np.all(np.isfinite(matrix)):
+            raise ValueError(f'a {matrix.shape} matrix for {len(labels)} labels')
+    except (KeyError, TypeError, ValueError) as error:
+        notes.append(f'The WAC evaluation\'s {what} is unusable ({error}): computed from its '
+                     'predictions instead.')
+        return None
+    return labels, matrix.astype(int)
+
+
+def _predicted_pairs(evaluation, actual, predicted):
+    pairs = []
+    for row in (evaluation or {}).get('predictions') or []:
+        if isinstance(row, dict) and row.get(actual) is not None \
+                and row.get(predicted) is not None:
+            pairs.append((row[actual], row[predicted]))
+    return pairs
+
+
+def category_confusion(evaluation, majority, notes):
+    """
+    Return the WAC confusion matrix of categories (rows actual, columns predicted), or None.
+
+    {'labels': category ids, 'names': their majority objects, 'matrix', 'source': 'wac' (the
+    evaluation's `confusion`) or 'predictions' (counted here from its held-out predictions)}.
+    """
+    if evaluation is None:
+        return None
+    given = _given_matrix(evaluation.get('confusion'), 'confusion', notes)
+    source = 'wac'
+    if given is None:
+        pairs = _predicted_pairs(evaluation, 'actual', 'predicted')
+        if not pairs:
+            return None
+        labels = sorted({int(a) for a, _ in pairs} | {int(p) for _, p in pairs})
+        given = labels, confusion_matrix([int(a) for a, _ in pairs],
+                                         [int(p) for _, p in pairs], labels=labels)
+        source = 'predictions'
+    labels, matrix = given
+    return dict(labels=labels, names=[majority.get(int(c), '?') if _is_int(c) else '?'
+                                      for c in labels], matrix=matrix, source=source)
+
+
+def _is_int(value):
+    try:
+        int(value)
+    except (TypeError, ValueError):
+        return False
+    return True
+
+
+def object_confusion(evaluation, notes):
+    """Return the WAC confusion matrix over objects (actual object vs predicted), or None."""
+    if evaluation is None:
+        return None
+    given = _given_matrix(evaluation.get('object_confusion'), 'object_confusion', notes)
+    source = 'wac'
+    if given is None:
+        pairs = _predicted_pairs(evaluation, 'actual_object', 'predicted_object')
+        if not pairs:
+            return None
+        # Objects by name, 'nothing seen' last.
+        labels = sorted({str(v) for pair in pairs for v in pair}, key=lambda n: (n == NONE, n))
+        given = labels, confusion_matrix([str(a) for a, _ in pairs],
+                                         [str(p) for _, p in pairs], labels=labels)
+        source = 'predictions'
+    labels, matrix = given
+    return dict(labels=[str(v) for v in labels], names=[str(v) for v in labels], matrix=matrix,
+                source=source)
+
+
+BIN_KEYS = ('low', 'high', 'count', 'mean_confidence', 'accuracy')
+
+
+def reliability_bins(evaluation, notes):
+    """Return the evaluation's reliability bins as dicts of BIN_KEYS, or None when absent."""
+    bins = (evaluation or {}).get('reliability')
+    if not isinstance(bins, (list, tuple)) or not bins:
+        return None
+    out = []
+    for entry in bins:
+        if isinstance(entry, (list, tuple)) and len(entry) == len(BIN_KEYS):
+            entry = dict(zip(BIN_KEYS, entry))
+        if not isinstance(entry, dict) or finite(entry.get('low')) is None \
+                or finite(entry.get('high')) is None:
+            notes.append(f'The WAC evaluation\'s reliability bin {entry!r} is not '
+                         '{low, high, count, mean_confidence, accuracy}: no reliability diagram.')
+            return None
+        out.append(dict(low=finite(entry['low']), high=finite(entry['high']),
+                        count=int(finite(entry.get('count')) or 0),
+                        mean_confidence=finite(entry.get('mean_confidence')),
+                        accuracy=finite(entry.get('accuracy'))))
+    return out
+
+
+def spread(items, count=SHEET_FRAMES):
+    """Return up to count of items evenly spread over them, first and last included."""
+    items = list(items)
+    if len(items) <= count:
+        return items
+    return [items[i] for i in np.unique(np.linspace(0, len(items) - 1, count).round().astype(int))]
+
+
+def contact_sheet(leaf_rows, majority, frames, count=SHEET_FRAMES):
+    """
+    Return one row per leaf (by category id): the turns whose frames show it on the sheet.
+
+    [{'category_id', 'object' (majority, or None), 'exemplars' (the leaf's points), 'turns'
+    (up to count of its turns that have a frame, evenly spread over them, in turn order)}].
+    """
+    rows = []
+    for leaf in sorted(leaf_rows, key=lambda r: r['category_id']):
+        with_frame = sorted(i for i in leaf['point_turn_indices'] if i in frames)
+        rows.append(dict(category_id=leaf['category_id'],
+                         object=majority.get(leaf['category_id']),
+                         exemplars=leaf['point_count'], turns=spread(with_frame, count)))
+    return rows
 
 
 def _running_mean(values, window):
@@ -222,15 +505,33 @@ def analyse(run, window=ROLLING_WINDOW):
     if run.turns and not run.truths:
         notes.append('The bag holds no /cozmo/ground_truth (not the simulator?): the metrics '
                      'that need what was in view are n/a.')
+    arena = arena_summary(getattr(run, 'arena', None), notes)
+    metrics = _metrics(run, ok, labels, labelled, in_view, leaf_rows, alignment, grid, window)
+    chance, source, object_chance = view_chance(arena, grid)
+    turn_share = metrics['object_turn_share']
+    metrics.update(object_view_chance=chance, object_view_chance_source=source,
+                   object_view_concentration=(turn_share / chance if turn_share is not None
+                                              and chance else None))
+    object_turns = {}
+    if labelled:
+        names = [labels[t.index] for t in labelled]
+        for name in sorted(set(names) | set(object_chance)):
+            if name != NONE:
+                object_turns[name] = names.count(name) / len(names)
+    evaluation = run.evaluation if isinstance(run.evaluation, dict) else None
+    majority = category_objects(evaluation, alignment)
     return RunAnalysis(
         run=run, ok=ok, failed=failed, labels=labels, labelled=labelled, leaves=leaf_rows,
         bounds=bounds, alignment=alignment, view_map=grid, window=window,
         truth_share=rolling_share(in_view, window),
         perception_share=rolling_share([t.object_present for t in ok], window),
         progress_window=progress_window, progress_mean=progress_mean,
-        metrics=_metrics(run, ok, labels, labelled, in_view, leaf_rows, alignment, grid,
-                         window),
-        notes=notes)
+        metrics=metrics, notes=notes, arena=arena, object_chance=object_chance,
+        object_turns=object_turns,
+        confusion=category_confusion(evaluation, majority, notes),
+        object_confusion=object_confusion(evaluation, notes),
+        reliability=reliability_bins(evaluation, notes),
+        sheet=contact_sheet(leaf_rows, majority, getattr(run, 'frames', {}) or {}))
 
 
 def _metrics(run, ok, labels, labelled, in_view, leaf_rows, alignment, grid, window):

@@ -9,9 +9,16 @@ their alignment), the comparison from the metrics dicts of the runs.
 from curiosity_common.ground_truth import NONE
 
 SHARES = {'object_turn_share', 'object_turn_share_first_third', 'object_turn_share_last_third',
-          'object_space_share', 'perception_object_share', 'perception_agreement',
-          'leaf_purity', 'random_goal_share', 'wac_exact_accuracy', 'wac_same_object_accuracy',
-          'wac_random_baseline', 'wac_shuffled_exact_accuracy'}
+          'object_space_share', 'object_view_chance', 'perception_object_share',
+          'perception_agreement', 'leaf_purity', 'random_goal_share', 'wac_exact_accuracy',
+          'wac_same_object_accuracy', 'wac_random_baseline', 'wac_shuffled_exact_accuracy',
+          'wac_exact_accuracy_ci_low', 'wac_exact_accuracy_ci_high',
+          'wac_same_object_accuracy_ci_low', 'wac_same_object_accuracy_ci_high',
+          'wac_accuracy_at_80_coverage', 'wac_nothing_seen_to_object'}
+NOT_MEASURED = 'not measured'
+CHANCE_SOURCES = {'arena': "from the arena (the simulator's ground truth over a grid of motor "
+                           'commands)',
+                  'turns': "estimated from the run's own turns (no arena share in this bag)"}
 METRICS = (
     ('turns', 'turns recorded'),
     ('failed_turns', 'turns that failed (motion or perception; not learned from)'),
@@ -25,8 +32,10 @@ METRICS = (
     ('object_turn_share', 'turns that saw an object (ground truth)'),
     ('object_turn_share_first_third', '... in the first third of the run'),
     ('object_turn_share_last_third', '... in the last third of the run'),
-    ('object_space_share', 'share of the motor space from which an object is in view (chance)'),
-    ('concentration', 'turns on objects / motor space on objects (> 1: exploration homes in)'),
+    ('object_view_chance', 'chance: share of the motor space from which an object is in view'),
+    ('object_view_concentration', 'turns on objects / chance (> 1: exploration homes in)'),
+    ('object_space_share', "... that share estimated from the run's turns (nearest turn)"),
+    ('concentration', 'turns on objects / that estimate'),
     ('perception_object_share', 'turns where perception kept an object'),
     ('perception_agreement', 'perception agrees with the ground truth (object or not)'),
     ('mean_learning_progress', "mean learning progress of the turn's leaf"),
@@ -39,6 +48,21 @@ METRICS = (
     ('wac_exact_accuracy', 'WAC exact accuracy over every held-out exemplar'),
     ('wac_same_object_accuracy', 'WAC same-object accuracy'),
     ('wac_random_baseline', 'WAC random baseline (1 / categories)'),
+    ('wac_expected_calibration_error', 'WAC expected calibration error (10 bins)'),
+    ('wac_auroc_right_vs_wrong', 'WAC AUROC of confidence, right vs wrong'),
+)
+CALIBRATION = (
+    ('wac_exact_accuracy', 'exact accuracy over every held-out exemplar', 'wac_exact_accuracy'),
+    ('wac_same_object_accuracy', 'same-object accuracy', 'wac_same_object_accuracy'),
+    ('wac_expected_calibration_error', 'expected calibration error (10 equal-width bins; '
+     '0 = confidence is accuracy)', None),
+    ('wac_auroc_right_vs_wrong', 'AUROC: confidence separates right from wrong (0.5 = not '
+     'at all)', None),
+    ('wac_accuracy_at_80_coverage', 'accuracy of the 80 % most confident predictions', None),
+    ('wac_mean_confidence_right', 'mean confidence of right predictions (exact)', None),
+    ('wac_mean_confidence_wrong', 'mean confidence of wrong predictions', None),
+    ('wac_nothing_seen_to_object', '"nothing seen" exemplars assigned to an object category',
+     None),
 )
 FIGURES = (('grid.png', 'Grid plot: leaves of the interest tree over the motor space'),
            ('polar.png', 'Polar plot: goals by rotation and distance'),
@@ -66,10 +90,19 @@ def table(header, rows):
     return '\n'.join(lines)
 
 
+def measured(key, value):
+    """Return fmt(key, value), or 'not measured' when the value is absent."""
+    return NOT_MEASURED if value is None else fmt(key, value)
+
+
 def _metric_rows(m):
     rows = []
     for key, what in METRICS:
         value = fmt(key, m.get(key))
+        if key == 'object_view_chance' and m.get(key) is not None:
+            value += f" ({m.get('object_view_chance_source')})"
+        if key.startswith('wac_') and key not in ('wac_paper_hits',) and m.get(key) is None:
+            value = NOT_MEASURED
         if key == 'exemplars_mean' and m.get(key) is not None:
             value += f" ({m['exemplars_min']} / {m['exemplars_max']})"
         if key == 'wac_paper_hits' and m.get(key) is not None:
@@ -94,6 +127,67 @@ def _grounding(evaluation):
                    'predicted object'), rows)]
 
 
+def _interval(m, key):
+    low, high = m.get(f'{key}_ci_low'), m.get(f'{key}_ci_high')
+    if low is None or high is None:
+        return NOT_MEASURED
+    return f'{fmt(key, low)} - {fmt(key, high)}'
+
+
+def _calibration(analysis):
+    m = analysis.metrics
+    rows = []
+    for key, what, ci in CALIBRATION:
+        rows.append((what, measured(key, m.get(key)),
+                     _interval(m, ci) if ci else ''))
+    lines = [table(('WAC, held-out exemplars', 'value', '95 % interval (Wilson)'), rows), '']
+    if analysis.reliability:
+        lines += ['**Reliability diagram: accuracy against confidence, per bin**', '',
+                  '![WAC reliability diagram](reliability.png)', '']
+    else:
+        lines += [f'Reliability diagram: {NOT_MEASURED} (the evaluation recorded no bins).', '']
+    confusion = analysis.confusion or analysis.object_confusion
+    if confusion:
+        source = ('' if confusion['source'] == 'wac' else
+                  ' (counted by the report from the held-out predictions)')
+        lines += [f'**Confusion matrices{source}: rows actual, columns predicted**', '',
+                  '![WAC confusion matrices](confusion.png)', '']
+    else:
+        lines += [f'Confusion matrix: {NOT_MEASURED} (no held-out predictions).', '']
+    return lines
+
+
+def _arena(analysis):
+    arena, m = analysis.arena, analysis.metrics
+    chance = m.get('object_view_chance')
+    said = (f"{fmt('object_view_chance', chance)}, "
+            f"{CHANCE_SOURCES.get(m.get('object_view_chance_source'), '')}"
+            if chance is not None else NOT_MEASURED)
+    if arena is None:
+        return ['No arena in this bag (recorded before /cozmo/arena): its layout is unknown '
+                f'here. Chance level: {said}.', '']
+    lines = [table(('', ''), [('layout file', f"`{arena['file']}`" if arena['file'] else
+                               NOT_MEASURED),
+                              ('sha256', f"`{arena['sha256'][:12]}`" if arena['sha256'] else
+                               NOT_MEASURED),
+                              ('size', '{:.0f} x {:.0f} mm'.format(*arena['size_mm'])),
+                              ('chance level', said)]), '']
+    rows = []
+    for obj in arena['objects']:
+        look = obj['look'] + (f" (`{obj['image']}`)" if obj['image'] else '')
+        rows.append((obj['name'], look, obj['where'],
+                     '{:.0f} x {:.0f} mm'.format(*obj['size_mm']),
+                     measured('object_view_chance', analysis.object_chance.get(obj['name'])),
+                     measured('object_turn_share', analysis.object_turns.get(obj['name']))))
+    if rows:
+        lines += [table(('object', 'look', 'where', 'size (w x h)', 'chance it is in view',
+                         'turns that saw it'), rows), '']
+    else:
+        lines += ['No object in this arena: every turn should see nothing.', '']
+    lines += ['**The arena from above**', '', '![the arena from above](arena.png)', '']
+    return lines
+
+
 def run_page(analysis, notes=()):
     """Return the Markdown report of one run from its analysis; notes: the caller's, said first."""
     run, metrics, alignment = analysis.run, analysis.metrics, analysis.alignment
@@ -113,6 +207,7 @@ def run_page(analysis, notes=()):
                  + list(run.problems)):
         lines.append(f'> **Note.** {note}')
         lines.append('')
+    lines += ['## Arena', ''] + _arena(analysis)
     lines += ['## Figures', '']
     for name, caption in FIGURES:
         lines += [f'**{caption}**', '', f'![{caption}]({name})', '']
@@ -130,7 +225,14 @@ def run_page(analysis, notes=()):
                      _box(leaf)))
     lines += [table(('category', 'turns', 'majority view', 'purity', 'learning progress',
                      'box: rotation deg x distance mm'), rows), '']
+    if any(r['turns'] for r in analysis.sheet):
+        lines += ['**Contact sheet: frames of each category, evenly spread over its '
+                  'exemplars**', '', '![contact sheet of the categories](categories.png)', '']
+    else:
+        lines += ['Contact sheet: no frame of the categories in this bag (/curiosity/frame).',
+                  '']
     lines += ['## Grounding (WAC)', ''] + _grounding(run.evaluation) + ['']
+    lines += ['### WAC calibration and confusion', ''] + _calibration(analysis)
     lines += ['## Bag', '', table(('topic', 'type', 'messages'),
                                   [(t, k, n) for t, (k, n) in sorted(run.topics.items())]), '']
     return '\n'.join(lines) + '\n'
@@ -144,8 +246,9 @@ def _box(leaf):
 
 
 COMPARED = ('categories', 'exemplars_mean', 'leaf_purity', 'leaf_ami', 'object_leaves',
-            'object_turn_share', 'object_turn_share_last_third', 'object_space_share',
-            'concentration', 'wac_paper_hits', 'wac_exact_accuracy', 'turns_per_s')
+            'object_turn_share', 'object_turn_share_last_third', 'object_view_chance',
+            'object_view_concentration', 'wac_paper_hits', 'wac_exact_accuracy',
+            'wac_same_object_accuracy', 'wac_expected_calibration_error', 'turns_per_s')
 
 
 def claims(by_preset):
@@ -170,7 +273,7 @@ def claims(by_preset):
     if b is not None and e2 is not None:
         rows.append(('... and better than the baseline (presence, Euclidean, best interest)',
                      f"{'holds' if e2 > b else 'does not hold'}: AMI {e2:.3f} vs {b:.3f}"))
-    c2 = get('experiment2', 'concentration')
+    c2 = get('experiment2', 'object_view_concentration')
     if c2 is not None:
         first = get('experiment2', 'object_turn_share_first_third')
         last = get('experiment2', 'object_turn_share_last_third')
@@ -181,9 +284,10 @@ def claims(by_preset):
                      f"{'holds' if c2 > 1 else 'does not hold'}: "
                      f"{fmt('object_turn_share', get('experiment2', 'object_turn_share'))} of "
                      'turns vs '
-                     f"{fmt('object_space_share', get('experiment2', 'object_space_share'))} "
-                     f'of the motor space (x{c2:.2f}){trend}'))
-    c3 = get('experiment3', 'concentration')
+                     f"{fmt('object_view_chance', get('experiment2', 'object_view_chance'))} "
+                     f"of the motor space ({get('experiment2', 'object_view_chance_source')}; "
+                     f'x{c2:.2f}){trend}'))
+    c3 = get('experiment3', 'object_view_concentration')
     if c2 is not None and c3 is not None:
         rows.append(('Experiment3 homes in on objects less than experiment2',
                      f"{'holds' if c3 < c2 else 'does not hold'}: x{c3:.2f} vs x{c2:.2f}"))
