@@ -27,6 +27,7 @@ setup(
     entry_points={
         'console_scripts': [
             'bridge = cozmo_bridge.node:main',
+            'render_arena = cozmo_bridge.render_arena:main',
         ],
     },
 )

@@ -17,6 +17,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/InterestTree.msg"
   "msg/RunInfo.msg"
   "msg/CategoryPrediction.msg"
+  "msg/Arena.msg"
   "srv/Perceive.srv"
   "srv/LabelCategory.srv"
   "srv/Classify.srv"

@@ -3,9 +3,11 @@
 The `bridge` node: the robot (simulated arena or real Cozmo) behind topics and actions.
 
 Publishes the camera on /cozmo/camera/image_raw (sensor_msgs/Image rgb8, reliable; paused while
-the robot moves), the pose on /cozmo/pose and, in the simulator, each frame's ground truth on
-/cozmo/ground_truth. Serves /cozmo/execute_motion (rotate, drive, capture, return) and
-/cozmo/recentre. The motion itself is cozmo_bridge.motion; this file only adapts it to ROS.
+the robot moves), the pose on /cozmo/pose, the arena once (latched: the layout file, its
+content and, in the simulator, its chance level) on /cozmo/arena and, in the simulator, each
+frame's ground truth on /cozmo/ground_truth. Serves /cozmo/execute_motion (rotate, drive,
+capture, return) and /cozmo/recentre. The motion itself is cozmo_bridge.motion; this file only
+adapts it to ROS.
 """
 
 import math
@@ -17,10 +19,12 @@ from builtin_interfaces.msg import Duration
 from curiosity_common.motor import DISTANCE_BOUNDS_MM, ROTATION_BOUNDS_DEG
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.parameters import float_range, int_range
-from curiosity_common.topics import (CAMERA_FRAME_ID, CAMERA_TOPIC, EXECUTE_MOTION_ACTION,
-                                     GROUND_TRUTH_TOPIC, POSE_TOPIC, RECENTRE_ACTION)
+from curiosity_common.ros.qos import ARENA_QOS
+from curiosity_common.topics import (ARENA_TOPIC, CAMERA_FRAME_ID, CAMERA_TOPIC,
+                                     EXECUTE_MOTION_ACTION, GROUND_TRUTH_TOPIC, POSE_TOPIC,
+                                     RECENTRE_ACTION)
 from curiosity_msgs.action import ExecuteMotion, Recentre
-from curiosity_msgs.msg import GroundTruth, MotorCommand, RobotPose
+from curiosity_msgs.msg import Arena, GroundTruth, MotorCommand, RobotPose
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -31,8 +35,10 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Image
 
 from . import motion
+from .arena_info import arena_fields
 from .backend import BackendError, CubeNotFoundError
-from .sim.layout import default_layout_path, load_layout
+from .sim.chance import chance_level
+from .sim.layout import default_layout_path, read_layout
 
 STREAM_INDEX_BASE = 1 << 40         # first frame_index of live stream frames
 
@@ -92,8 +98,9 @@ class BridgeNode(Node):
         # Everything that can fail is read before any publisher or server exists: a bad layout
         # stops the node at start, never half-configured.
         layout_file = self.get_parameter('layout_file').value or str(default_layout_path())
-        self._layout = load_layout(layout_file)
+        self._layout, layout_yaml = read_layout(layout_file)
         self._backend = self._make_backend(backend_name)
+        arena = self._arena_msg(backend_name, layout_file, layout_yaml)
         self._schedule = motion.RecentreSchedule(
             self.get_parameter('recentre_every_n_turns').value)
         self._busy = False
@@ -111,6 +118,9 @@ class BridgeNode(Node):
         self._truth_pub = (self.create_publisher(GroundTruth, GROUND_TRUTH_TOPIC,
                                                  GROUND_TRUTH_QOS)
                            if backend_name == 'sim' else None)
+        self._arena_pub = self.create_publisher(Arena, ARENA_TOPIC, ARENA_QOS)
+        arena.header.stamp = self.get_clock().now().to_msg()
+        self._arena_pub.publish(arena)
         actions = ReentrantCallbackGroup()
         # rclpy keeps a finished goal's result for result_timeout (900 s by default): with a
         # frame in every result that is ~165 kB a turn of memory for 15 minutes.
@@ -131,11 +141,14 @@ class BridgeNode(Node):
             callback_group=MutuallyExclusiveCallbackGroup())
         self.add_on_set_parameters_callback(self._validate_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
+        chance = ('' if math.isnan(arena.object_in_view_share) else
+                  f'; chance {100 * arena.object_in_view_share:.1f} % of the motor space sees '
+                  f'an object ({arena.grid_commands} commands, {self._chance_s:.2f} s)')
         self.get_logger().info(
             f"bridge up, back-end '{backend_name}'; layout {layout_file} "
-            f'({len(self._layout.objects)} objects); camera on /cozmo/camera/image_raw at '
-            f"{self.get_parameter('camera_rate_hz').value:g} Hz; publishing /cozmo/pose; "
-            'actions /cozmo/execute_motion and /cozmo/recentre')
+            f'({len(self._layout.objects)} objects{chance}); camera on /cozmo/camera/image_raw '
+            f"at {self.get_parameter('camera_rate_hz').value:g} Hz; publishing /cozmo/pose, "
+            f'{ARENA_TOPIC}; actions /cozmo/execute_motion and /cozmo/recentre')
         self._publish_pose()
 
     # -- parameters ---------------------------------------------------------------------------
@@ -154,6 +167,13 @@ class BridgeNode(Node):
         self.declare_parameter('seed', 0, ParameterDescriptor(
             description='seed of every random choice of the simulator (drift, noise)',
             integer_range=int_range(0, 2**31 - 1), read_only=True))
+        self.declare_parameter('chance_rotation_step_deg', 5.0, ParameterDescriptor(
+            description='sim: rotation step of the grid of motor commands over which the '
+                        "arena's chance level is computed (published on /cozmo/arena), deg",
+            floating_point_range=float_range(0.5, 360.0), read_only=True))
+        self.declare_parameter('chance_distance_step_mm', 20.0, ParameterDescriptor(
+            description='sim: distance step of that grid, mm',
+            floating_point_range=float_range(0.5, 1000.0), read_only=True))
         self.declare_parameter('camera_rate_hz', 15.0, ParameterDescriptor(
             description='rate of /cozmo/camera/image_raw, Hz (Cozmo streams ~15); 0 = off',
             floating_point_range=float_range(0.0, 60.0)))
@@ -223,6 +243,18 @@ class BridgeNode(Node):
         if rate_hz > 0:
             self._camera_timer = self.create_timer(1.0 / rate_hz, self._stream,
                                                    callback_group=self._stream_group)
+
+    def _arena_msg(self, backend_name, layout_file, layout_yaml):
+        """Build the Arena message; in the simulator, compute the chance level (timed)."""
+        chance, start = None, time.monotonic()
+        if backend_name == 'sim':
+            chance = chance_level(
+                self._layout, self.get_parameter('chance_rotation_step_deg').value,
+                self.get_parameter('chance_distance_step_mm').value,
+                self._bounds.rotation_deg, self._bounds.distance_mm,
+                renderer=self._backend.renderer)
+        self._chance_s = time.monotonic() - start
+        return Arena(**arena_fields(layout_file, layout_yaml, self._layout, chance))
 
     def _make_backend(self, name):
         seed = self.get_parameter('seed').value

@@ -13,6 +13,7 @@ durability and a deep queue):
     /curiosity/observation     curiosity_msgs/msg/Observation   each turn's (frame not attached)
     /curiosity/frame           sensor_msgs/msg/Image            the frame captured at each turn
     /cozmo/ground_truth        curiosity_msgs/msg/GroundTruth   every one the bridge publishes
+    /cozmo/arena               curiosity_msgs/msg/Arena         the layout and its chance, once
     /grounding/lexicon         std_msgs/msg/String              JSON, latched
     /grounding/evaluation      std_msgs/msg/String              JSON, latched
 
@@ -22,9 +23,9 @@ turn with its GroundTruth).
 
 import os
 
-from curiosity_common.topics import (EVALUATION_TOPIC, FRAME_TOPIC, GROUND_TRUTH_TOPIC,
-                                     LEXICON_TOPIC, OBSERVATION_TOPIC, RUN_INFO_TOPIC,
-                                     TREE_TOPIC, TURN_TOPIC)
+from curiosity_common.topics import (ARENA_TOPIC, EVALUATION_TOPIC, FRAME_TOPIC,
+                                     GROUND_TRUTH_TOPIC, LEXICON_TOPIC, OBSERVATION_TOPIC,
+                                     RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC)
 from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness, QosReliability,
                                 QosTime)
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
@@ -48,6 +49,7 @@ TOPICS = {
     OBSERVATION_TOPIC: ('curiosity_msgs/msg/Observation', (100, True)),
     FRAME_TOPIC: ('sensor_msgs/msg/Image', (100, True)),
     GROUND_TRUTH_TOPIC: ('curiosity_msgs/msg/GroundTruth', (50, False)),
+    ARENA_TOPIC: ('curiosity_msgs/msg/Arena', (1, True)),
     LEXICON_TOPIC: ('std_msgs/msg/String', (1, True)),
     EVALUATION_TOPIC: ('std_msgs/msg/String', (1, True)),
 }

@@ -4,6 +4,7 @@ Read a run's bag back (rosbags, no rclpy): its run info, turns and tree snapshot
 
     run = RunBag('bags/20261214T041500Z_experiment2_s0')
     run.info['seed'], run.turns(), run.trees()
+    run.arena['layout'], run.arena['object_in_view_share']   # None for a bag without the arena
     lineage('bags/<child>')      # [root run, ..., child]: a resumed run's ancestors first
 
 The storage files are checked before rosbags opens them, so a truncated or corrupt file, a
@@ -17,7 +18,7 @@ from rosbags.rosbag2 import Reader, ReaderError
 from rosbags.typesys import get_typestore, Stores
 import yaml
 
-from curiosity_bag.bag_layout import TREE_TOPIC, TURN_TOPIC, typestore_from_bag
+from curiosity_bag.bag_layout import ARENA_TOPIC, TREE_TOPIC, TURN_TOPIC, typestore_from_bag
 from curiosity_bag.errors import BagError
 from curiosity_bag.recovery import storage_problem
 from curiosity_bag.run_metadata import decode_run_info
@@ -60,6 +61,7 @@ class RunBag:
                 raise BagError(f'{self.path / name}: {problem}; {_reindex_hint(self.path)}')
         self.run_id = self.info['run_id'] or self.path.name
         self._store = None
+        self._arena = False             # not read yet (None: the bag has none)
 
     def _reader(self):
         try:
@@ -102,6 +104,22 @@ class RunBag:
         """Return the recorded InterestTree snapshots, in the order they were recorded."""
         return [tree for _, _, tree in self.messages({TREE_TOPIC})]
 
+    @property
+    def arena(self):
+        """
+        Return the arena of the run (the bridge's /cozmo/arena), or None for a bag without one.
+
+        A dict: source, layout_yaml, layout (its yaml.safe_load), sha256, object_in_view_share
+        (NaN on the real robot), object_shares {name: share}, grid {rotation_step_deg,
+        distance_step_mm, commands, refused_commands}. The first message counts.
+        """
+        if self._arena is False:
+            self._arena = None
+            for _, _, message in self.messages({ARENA_TOPIC}):
+                self._arena = _arena_dict(message, self.path)
+                break
+        return self._arena
+
     def parent(self):
         """Return the bag of the run this one resumed (None for a fresh run)."""
         parent_id = self.info.get('parent_run_id') or ''
@@ -115,6 +133,24 @@ class RunBag:
                 return RunBag(candidate)
         raise BagError(f'{self.path}: its parent run {parent_id} is not found (looked in '
                        + ', '.join(str(c) for c in candidates) + ')')
+
+
+def _arena_dict(message, where):
+    try:
+        layout = yaml.safe_load(message.layout_yaml) if message.layout_yaml else None
+    except yaml.YAMLError as error:
+        raise BagError(f'{where}: the {ARENA_TOPIC} layout is not YAML ({error})') from None
+    return {
+        'source': message.source, 'layout_yaml': message.layout_yaml, 'layout': layout,
+        'sha256': message.sha256,
+        'object_in_view_share': float(message.object_in_view_share),
+        'object_shares': {name: float(share) for name, share in
+                          zip(message.object_names, message.object_shares)},
+        'grid': {'rotation_step_deg': float(message.grid_rotation_step_deg),
+                 'distance_step_mm': float(message.grid_distance_step_mm),
+                 'commands': int(message.grid_commands),
+                 'refused_commands': int(message.grid_refused_commands)},
+    }
 
 
 def lineage(bag_dir):

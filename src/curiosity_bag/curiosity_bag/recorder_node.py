@@ -13,7 +13,9 @@ The run's identity comes with it: the curiosity node latches a RunInfo on /curio
 after its first turns names and describes the bag the same way, without asking anyone. The bag
 is opened when the RunInfo arrives (messages that come before are held and written first); its
 metadata.yaml custom_data (curiosity_bag.run_metadata) adds the recorder's parameters, package
-versions and git revision. One recorder process records one run.
+versions and git revision, and the arena's identity (its layout file, SHA-256 and chance level)
+from the bridge's latched /cozmo/arena: when that comes after the bag opened, metadata.yaml gets
+it at its next rewrite (a split, the close). One recorder process records one run.
 
 Crash safety comes from curiosity_bag.bag_writer (every message flushed, files split every
 `split_turns` turns or `split_bytes` bytes) and curiosity_bag.recovery (the reindex command).
@@ -26,12 +28,13 @@ import time
 
 from curiosity_bag.bag_layout import bag_topics, curiosity_typestore, TOPICS
 from curiosity_bag.bag_writer import BagWriter
-from curiosity_bag.run_metadata import encode_run_info, git_revision, package_versions
+from curiosity_bag.run_metadata import (arena_custom_data, encode_run_info, git_revision,
+                                        package_versions)
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.run_id import check_run_id, make_run_id
-from curiosity_common.topics import RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC
-from curiosity_msgs.msg import GroundTruth, InterestTree, Observation, RunInfo, Turn
+from curiosity_common.topics import ARENA_TOPIC, RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC
+from curiosity_msgs.msg import Arena, GroundTruth, InterestTree, Observation, RunInfo, Turn
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -43,7 +46,8 @@ MESSAGE_CLASSES = {'curiosity_msgs/msg/Turn': Turn,
                    'curiosity_msgs/msg/InterestTree': InterestTree,
                    'curiosity_msgs/msg/Observation': Observation,
                    'curiosity_msgs/msg/GroundTruth': GroundTruth,
-                   'curiosity_msgs/msg/RunInfo': RunInfo, 'sensor_msgs/msg/Image': Image,
+                   'curiosity_msgs/msg/RunInfo': RunInfo, 'curiosity_msgs/msg/Arena': Arena,
+                   'sensor_msgs/msg/Image': Image,
                    'std_msgs/msg/String': String}
 
 
@@ -112,6 +116,7 @@ class RecorderNode(Node):
         self.writer = None
         self.failed = None               # why writing stopped, if it did
         self.run = None                  # the run's RunInfo, once it came
+        self.arena = None                # the bridge's Arena, once it came
         self._held = []                  # (topic, stamp ns, data) before the bag is open
         self._last_log = None
         self._latest_tree = None         # the latest snapshot, serialized
@@ -135,9 +140,12 @@ class RecorderNode(Node):
         while (root / candidate).exists():
             candidate, n = f'{run_id}-{n}', n + 1
         info['run_id'] = candidate
+        custom_data = encode_run_info(info)
+        if self.arena is not None:
+            custom_data.update(arena_custom_data(self.arena))
         try:
             self.writer = BagWriter(root / candidate, candidate, bag_topics(),
-                                    curiosity_typestore(), encode_run_info(info),
+                                    curiosity_typestore(), custom_data,
                                     split_turns=self.p['split_turns'],
                                     split_bytes=self.p['split_bytes'])
         except (OSError, LookupError, ValueError) as error:
@@ -175,6 +183,8 @@ class RecorderNode(Node):
             self._log_progress(topic, data)
         elif topic == RUN_INFO_TOPIC:
             self._on_run_info(deserialize_message(data, RunInfo))
+        elif topic == ARENA_TOPIC:
+            self._on_arena(deserialize_message(data, Arena))
         if self.writer is None:
             self._held.append((topic, stamp, data))
             if self.run is not None and not self.failed:
@@ -195,6 +205,17 @@ class RecorderNode(Node):
             self.get_logger().warning(
                 f'run {run.run_id} started while recording {self.run.run_id}: one recorder '
                 'records one run; start another recorder for it')
+
+    def _on_arena(self, arena):
+        if self.arena is not None and arena.sha256 != self.arena.sha256:
+            self.get_logger().warning(
+                f'a second arena ({arena.source}) came while recording in {self.arena.source}: '
+                'the metadata keeps the first (was a second bridge started?)')
+            return
+        self.arena = arena
+        if self.writer is not None:
+            # Written into metadata.yaml at the next split or at the close.
+            self.writer.custom_data.update(arena_custom_data(arena))
 
     def _log_progress(self, topic, data):
         if topic == TREE_TOPIC:

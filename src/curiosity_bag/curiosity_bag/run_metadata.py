@@ -18,6 +18,12 @@ reads them):
     parent_run_id  the run a resumed run continues ('' for a fresh run)
     parent_path    where the parent bag was found when the run started
     messages_version  curiosity_msgs' RunInfo.MESSAGES_VERSION of the recording node
+    arena_source   the bridge's layout file (its /cozmo/arena message; '' when none came)
+    arena_sha256   SHA-256 of the layout file's content
+    arena_object_in_view_share  the arena's chance level, repr of a float ('nan' on the robot)
+
+The arena keys are optional in format 2 (a bag recorded before them, or without a bridge, reads
+them as ''): they add to the format, they change nothing a reader relied on.
 
 Versions: 1 had no messages_version and no /curiosity/run_info topic (the recorder asked the
 curiosity node's parameter service for the run's description); 2 adds both. A reader takes
@@ -37,7 +43,9 @@ FORMAT_VERSION = 2
 FORMAT = f'{FORMAT_NAME}/{FORMAT_VERSION}'
 FORMAT_KEY = 'bag_format'
 KEYS = ('run_id', 'started', 'preset', 'seed', 'turns_requested', 'parameters', 'recorder',
-        'versions', 'git_revision', 'parent_run_id', 'parent_path', 'messages_version')
+        'versions', 'git_revision', 'parent_run_id', 'parent_path', 'messages_version',
+        'arena_source', 'arena_sha256', 'arena_object_in_view_share')
+ARENA_KEYS = ('arena_source', 'arena_sha256', 'arena_object_in_view_share')
 # What a key missing from an older version reads as.
 OLDER_DEFAULTS = {1: {'messages_version': '1'}}
 JSON_KEYS = ('parameters', 'recorder', 'versions')
@@ -138,3 +146,9 @@ def decode_run_info(custom_data, where='metadata.yaml'):
                 raise ValueError(f'{where}: custom_data {key} is not JSON ({error})') from None
         info[key] = value
     return info
+
+
+def arena_custom_data(arena):
+    """Return the custom_data entries (strings) of an Arena message (rclpy or rosbags)."""
+    return {'arena_source': str(arena.source), 'arena_sha256': str(arena.sha256),
+            'arena_object_in_view_share': repr(float(arena.object_in_view_share))}

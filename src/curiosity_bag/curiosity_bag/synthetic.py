@@ -5,9 +5,10 @@ Small run bags in the recorder's layout, written with rosbags, for tests (no ROS
 `message(store, type, **fields)` builds a rosbags message with every field not given at its
 zero value, so a test names only what it checks; `write_bag` writes such messages into a plain
 rosbag2 folder, `write_run` a run through the project's own BagWriter (turns and frames, split
-into files), and `turn_cdr`/`frame_cdr` serialise one Turn or Image.
+into files), and `turn_cdr`/`frame_cdr`/`arena_cdr` serialise one Turn, Image or Arena.
 """
 
+import hashlib
 import json
 
 from curiosity_bag.bag_layout import bag_topics, curiosity_typestore, TOPICS as LAYOUT
@@ -129,6 +130,20 @@ def frame_cdr(index, size=(32, 24)):
         encoding='rgb8', is_bigendian=0, step=3 * width,
         data=np.full(3 * width * height, index % 256, np.uint8))
     return bytes(STORE.serialize_cdr(image, 'sensor_msgs/msg/Image'))
+
+
+def arena_cdr(layout_yaml='objects: []\n', source='arena.yaml', object_in_view_share=0.25,
+              object_shares=None, grid=(5.0, 20.0, 576)):
+    """Return a serialized curiosity_msgs/Arena (object_shares: {name: share})."""
+    shares = dict(object_shares or {})
+    arena = T['curiosity_msgs/msg/Arena'](
+        header=_header(10**7), source=source, layout_yaml=layout_yaml,
+        sha256=hashlib.sha256(layout_yaml.encode('utf-8')).hexdigest(),
+        object_in_view_share=float(object_in_view_share), object_names=list(shares),
+        object_shares=np.asarray(list(shares.values()), np.float64),
+        grid_rotation_step_deg=float(grid[0]), grid_distance_step_mm=float(grid[1]),
+        grid_commands=int(grid[2]), grid_refused_commands=0)
+    return bytes(STORE.serialize_cdr(arena, 'curiosity_msgs/msg/Arena'))
 
 
 def info(seed=0, parent=''):

@@ -4,6 +4,7 @@
 CAMERA_TOPIC = '/cozmo/camera/image_raw'
 POSE_TOPIC = '/cozmo/pose'
 GROUND_TRUTH_TOPIC = '/cozmo/ground_truth'
+ARENA_TOPIC = '/cozmo/arena'
 EXECUTE_MOTION_ACTION = '/cozmo/execute_motion'
 RECENTRE_ACTION = '/cozmo/recentre'
 

@@ -17,6 +17,8 @@ field made once: drawing 230 000 normals per frame would cost more than the rest
 Ground truth is read from the render itself: each object's image-area fraction counts the pixels
 where it was drawn on top (occlusion included); its visible fraction is the share of its
 silhouette (sampled in sprite space) that projects inside the frame, in front of the camera.
+Renderer.in_view gives the same ground truth without drawing the picture (walls, floor, colour,
+noise), for sim.chance's thousands of views.
 """
 
 from dataclasses import dataclass
@@ -107,6 +109,13 @@ class _Sprite:
         step = max(1, len(xs) // SILHOUETTE_SAMPLES)
         self.samples = np.stack([xs[::step], ys[::step], np.ones_like(xs[::step])]).astype(float)
         self.rows = rows
+        self._alpha_levels = {}
+
+    def alpha_level(self, level):
+        """Return the alpha channel of a pyramid level, contiguous (made once)."""
+        if level not in self._alpha_levels:
+            self._alpha_levels[level] = np.ascontiguousarray(self.levels[level][..., 3])
+        return self._alpha_levels[level]
 
 
 class Renderer:
@@ -175,19 +184,16 @@ class Renderer:
         return cv2.resize(image, (self.width, self.height), interpolation=cv2.INTER_LINEAR)
 
     def _draw(self, image, owner, index, sprite, rot, centre):
-        """Draw one sprite; return its visible fraction (0 when nothing of it is drawn)."""
+        """
+        Draw one sprite; return (its visible fraction, its pixel box (x0, y0, x1, y1) or None).
+
+        image None: only mark the pixels it owns (ground truth without the picture).
+        """
         cam_corners = (rot @ (sprite.corners - centre).T).T
         if np.all(cam_corners[:, 2] < NEAR_MM):
-            return 0.0
+            return 0.0, None
         m = rot @ np.column_stack([sprite.du, sprite.dv, sprite.p0 - centre])
         hom = self.k @ m
-        projected = hom @ sprite.samples
-        front = projected[2] > NEAR_MM
-        with np.errstate(divide='ignore', invalid='ignore'):
-            px, py = projected[0] / projected[2], projected[1] / projected[2]
-        inside = front & (px >= -0.5) & (px < self.width - 0.5) & \
-            (py >= -0.5) & (py < self.height - 0.5)
-        visible = float(np.count_nonzero(inside)) / max(1, inside.size)
         clipped = _clip_near(cam_corners) if np.any(cam_corners[:, 2] < NEAR_MM) else cam_corners
         outline = (self.k @ clipped.T)
         outline = (outline[:2] / outline[2]).T
@@ -196,7 +202,14 @@ class Renderer:
         x1 = min(self.width, int(math.ceil(outline[:, 0].max() + 0.5)) + 1)
         y1 = min(self.height, int(math.ceil(outline[:, 1].max() + 0.5)) + 1)
         if x0 >= x1 or y0 >= y1:
-            return 0.0
+            return 0.0, None
+        projected = hom @ sprite.samples
+        front = projected[2] > NEAR_MM
+        with np.errstate(divide='ignore', invalid='ignore'):
+            px, py = projected[0] / projected[2], projected[1] / projected[2]
+        inside = front & (px >= -0.5) & (px < self.width - 0.5) & \
+            (py >= -0.5) & (py < self.height - 0.5)
+        visible = float(np.count_nonzero(inside)) / max(1, inside.size)
         # Pyramid level whose pixels are about one image pixel: no aliasing far away.
         drawn_rows = (y1 - y0) if len(clipped) == 4 else self.height
         level = 0
@@ -206,21 +219,25 @@ class Renderer:
         to_level0 = np.array([[scale, 0, (scale - 1) / 2], [0, scale, (scale - 1) / 2],
                               [0, 0, 1.0]])
         shift = np.array([[1.0, 0, -x0], [0, 1.0, -y0], [0, 0, 1.0]])
-        warped = cv2.warpPerspective(sprite.levels[level], shift @ hom @ to_level0,
+        # OpenCV warps each channel alike: the alpha channel alone gives the same alpha.
+        source = sprite.levels[level] if image is not None else sprite.alpha_level(level)
+        warped = cv2.warpPerspective(source, shift @ hom @ to_level0,
                                      (x1 - x0, y1 - y0), flags=cv2.INTER_LINEAR,
                                      borderMode=cv2.BORDER_CONSTANT, borderValue=0)
-        alpha = warped[..., 3].astype(np.float32) * (1.0 / 255.0)
+        alpha = (warped[..., 3] if image is not None else warped).astype(np.float32) * \
+            (1.0 / 255.0)
         if len(clipped) != 4 or np.any(cam_corners[:, 2] < NEAR_MM):
             mask = np.zeros_like(alpha)
             poly = np.clip(outline - (x0, y0), -1e5, 1e5).round().astype(np.int32)
             cv2.fillConvexPoly(mask, poly, 1.0)
             alpha *= mask
-        roi = image[y0:y1, x0:x1]
-        a = alpha[..., None]
-        roi *= 1.0 - a
-        roi += warped[..., :3].astype(np.float32) * a
+        if image is not None:
+            roi = image[y0:y1, x0:x1]
+            a = alpha[..., None]
+            roi *= 1.0 - a
+            roi += warped[..., :3].astype(np.float32) * a
         owner[y0:y1, x0:x1][alpha > 0.5] = index
-        return visible
+        return visible, (x0, y0, x1, y1)
 
     def render(self, pose, key=(0, 0)):
         """
@@ -232,12 +249,7 @@ class Renderer:
         rot = camera_axes(pose.heading_deg, self.layout.camera.head_angle_deg)
         centre = self.camera_centre(pose)
         image = self._background(rot, centre)
-        owner = np.full((self.height, self.width), -1, np.int16)
-        order = sorted(range(len(self.sprites)),
-                       key=lambda i: -np.linalg.norm(self.sprites[i].centre - centre))
-        visible = {}
-        for index in order:
-            visible[index] = self._draw(image, owner, index, self.sprites[index], rot, centre)
+        in_view = self._draw_objects(image, rot, centre)
         if self.noise:
             rng = np.random.default_rng([self.seed, *key])
             gain = 1.0 + self.layout.noise.brightness_sigma * rng.standard_normal()
@@ -245,8 +257,38 @@ class Renderer:
             image *= self.vignette * np.float32(gain)
             image += self.noise_field[oy:oy + self.height, ox:ox + self.width]
         rgb = np.clip(image, 0, 255).astype(np.uint8)
-        counts = np.bincount(owner.ravel() + 1, minlength=len(self.sprites) + 1)[1:]
-        total = float(self.width * self.height)
-        in_view = tuple(ObjectInView(self.sprites[i].name, visible[i], counts[i] / total)
-                        for i in order if counts[i] > 0)
         return Frame(rgb=rgb, pose=pose, in_view=in_view)
+
+    def _draw_objects(self, image, rot, centre):
+        """Draw the sprites far to near onto image; return the ground truth (ObjectInView)."""
+        owner = np.full((self.height, self.width), -1, np.int16)
+        order = sorted(range(len(self.sprites)),
+                       key=lambda i: -np.linalg.norm(self.sprites[i].centre - centre))
+        visible, boxes = {}, []
+        for index in order:
+            visible[index], box = self._draw(image, owner, index, self.sprites[index], rot,
+                                             centre)
+            if box is not None:
+                boxes.append(box)
+        if not boxes:
+            return ()           # no pixel is any object's
+        # Only the boxes drawn into can hold an object's pixel: count there.
+        x0, y0 = min(b[0] for b in boxes), min(b[1] for b in boxes)
+        x1, y1 = max(b[2] for b in boxes), max(b[3] for b in boxes)
+        counts = np.bincount(owner[y0:y1, x0:x1].ravel() + 1,
+                             minlength=len(self.sprites) + 1)[1:]
+        total = float(self.width * self.height)
+        return tuple(ObjectInView(self.sprites[i].name, visible[i], counts[i] / total)
+                     for i in order if counts[i] > 0)
+
+    def in_view(self, pose):
+        """
+        Return the ground truth render(pose) would give, without drawing walls, floor or noise.
+
+        Who owns a pixel depends on the sprites' alpha only, never on what lies under them or on
+        the lighting, so this is the same tuple of ObjectInView, at a fraction of the cost.
+        """
+        if not self.sprites:
+            return ()
+        rot = camera_axes(pose.heading_deg, self.layout.camera.head_angle_deg)
+        return self._draw_objects(None, rot, self.camera_centre(pose))

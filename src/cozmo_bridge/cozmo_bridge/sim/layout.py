@@ -16,7 +16,7 @@ from .camera import NEAR_MM
 from .looks import image_problem
 
 DEFAULT_LAYOUT_NAME = 'paper_arena.yaml'
-PROCEDURAL_LOOKS = ('cat', 'elephant')
+PROCEDURAL_LOOKS = ('cat', 'elephant', 'duck', 'blocks')
 
 
 class LayoutError(ValueError):
@@ -76,7 +76,7 @@ class ArenaObject:
     """An upright flat object standing on the floor, facing the arena's centre by default."""
 
     name: str
-    look: str                  # 'cat', 'elephant' (drawn) or 'image'
+    look: str                  # 'cat', 'elephant', 'duck', 'blocks' (drawn) or 'image'
     position_mm: tuple         # (x, y) of the middle of its base
     size_mm: tuple             # (width, height)
     facing_deg: float          # direction its front faces, degrees
@@ -426,11 +426,21 @@ def default_layout_path():
     return candidates[0] / DEFAULT_LAYOUT_NAME
 
 
-def load_layout(path=None, base_dir=None):
-    """Read a layout file (the paper's arena when path is empty); raise LayoutError."""
+def read_layout(path=None, base_dir=None):
+    """
+    Read a layout file (the paper's arena when path is empty); return (Layout, its text).
+
+    The text is the file's bytes decoded as UTF-8, line ends kept, so that the SHA-256 of its
+    UTF-8 encoding is the file's own (what `sha256sum FILE` prints). Raises LayoutError.
+    """
     path = pathlib.Path(path) if path else default_layout_path()
     try:
-        text = path.read_text()
+        text = path.read_bytes().decode('utf-8')
     except (OSError, UnicodeDecodeError) as error:
         raise LayoutError(f'{path}: cannot read the layout: {error}') from None
-    return parse_layout(text, str(path), base_dir)
+    return parse_layout(text, str(path), base_dir), text
+
+
+def load_layout(path=None, base_dir=None):
+    """Read a layout file (the paper's arena when path is empty); raise LayoutError."""
+    return read_layout(path, base_dir)[0]

@@ -5,7 +5,8 @@ What the objects look like: RGBA sprites, drawn procedurally or cut from a shipp
 No package here ships a toy cat or an elephant photo, so both are drawn with OpenCV: distinct
 silhouettes, colours and textures (a ginger tabby with stripes, a grey elephant with a trunk,
 big ear and a docking marker) that an image embedder tells apart from each other and from the
-reddish-white arena. A look ``image`` cuts a photo that an installed package ships, e.g.
+reddish-white arena; a yellow rubber duck and a stack of toy blocks make more objects for the
+other arenas. A look ``image`` cuts a photo that an installed package ships, e.g.
 ``sklearn.datasets:images/flower.jpg`` or ``matplotlib:mpl-data/sample_data/grace_hopper.jpg``.
 """
 
@@ -182,6 +183,59 @@ def draw_elephant(width, height, seed, marker=False):
     return _finish(rgb, alpha, seed, scale=8, strength=0.06)
 
 
+def draw_duck(width, height, seed):
+    """Draw a yellow rubber duck, side view: round body, head, orange beak, black eye."""
+    rgb = np.zeros((height, width, 3), np.uint8)
+    alpha = np.zeros((height, width), np.uint8)
+    w, h = width, height
+    yellow, orange = (246, 206, 40), (236, 110, 20)
+    shapes = [
+        lambda img, c: cv2.ellipse(img, (int(w * 0.52), int(h * 0.70)),
+                                   (int(w * 0.42), int(h * 0.27)), 0, 0, 360, c, -1, cv2.LINE_AA),
+        lambda img, c: cv2.circle(img, (int(w * 0.36), int(h * 0.33)), int(min(w, h) * 0.24), c,
+                                  -1, cv2.LINE_AA),
+        # The tail: a point up at the back.
+        lambda img, c: cv2.fillConvexPoly(img, np.array([[int(w * 0.80), int(h * 0.55)],
+                                                         [int(w * 0.98), int(h * 0.36)],
+                                                         [int(w * 0.92), int(h * 0.66)]],
+                                                        np.int32), c, cv2.LINE_AA),
+    ]
+    for shape in shapes:
+        shape(rgb, yellow)
+        shape(alpha, 255)
+    beak = np.array([[int(w * 0.14), int(h * 0.32)], [int(w * 0.01), int(h * 0.40)],
+                     [int(w * 0.15), int(h * 0.44)]], np.int32)
+    for img, colour in ((rgb, orange), (alpha, 255)):
+        cv2.fillConvexPoly(img, beak, colour, cv2.LINE_AA)
+    cv2.circle(rgb, (int(w * 0.30), int(h * 0.27)), max(2, int(h * 0.035)), (15, 15, 15), -1,
+               cv2.LINE_AA)
+    # The wing: a darker yellow arc on the body.
+    cv2.ellipse(rgb, (int(w * 0.58), int(h * 0.66)), (int(w * 0.20), int(h * 0.12)), -15, 0, 360,
+                (214, 168, 20), max(2, w // 40), cv2.LINE_AA)
+    return _finish(rgb, alpha, seed, scale=10, strength=0.04)
+
+
+def draw_blocks(width, height, seed):
+    """Draw a stack of three toy blocks (red, blue, green), each with a white letter."""
+    rgb = np.zeros((height, width, 3), np.uint8)
+    alpha = np.zeros((height, width), np.uint8)
+    w, h = width, height
+    side = min(w // 2, h // 3)
+    spots = [(w // 2 - side, h - side, (200, 40, 40), 'A'), (w // 2, h - side, (40, 70, 200), 'B'),
+             (w // 2 - side // 2, h - 2 * side, (40, 160, 60), 'C')]
+    for x0, y0, colour, letter in spots:
+        cv2.rectangle(rgb, (x0, y0), (x0 + side - 1, y0 + side - 1), colour, -1)
+        cv2.rectangle(rgb, (x0, y0), (x0 + side - 1, y0 + side - 1), (30, 30, 30),
+                      max(1, side // 24))
+        cv2.rectangle(alpha, (x0, y0), (x0 + side - 1, y0 + side - 1), 255, -1)
+        scale = side / 40.0
+        (tw, th), _ = cv2.getTextSize(letter, cv2.FONT_HERSHEY_SIMPLEX, scale, max(1, side // 12))
+        cv2.putText(rgb, letter, (x0 + (side - tw) // 2, y0 + (side + th) // 2),
+                    cv2.FONT_HERSHEY_SIMPLEX, scale, (250, 250, 250), max(1, side // 12),
+                    cv2.LINE_AA)
+    return _finish(rgb, alpha, seed, scale=12, strength=0.03)
+
+
 def load_image(path, width, height):
     """Cut the largest centred crop of the photo with the object's aspect, resized; opaque."""
     bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
@@ -208,4 +262,8 @@ def make_sprite(obj, base_dir=None):
         return draw_cat(width, height, seed)
     if obj.look == 'elephant':
         return draw_elephant(width, height, seed, marker=obj.marker)
+    if obj.look == 'duck':
+        return draw_duck(width, height, seed)
+    if obj.look == 'blocks':
+        return draw_blocks(width, height, seed)
     return load_image(resolve_image(obj.image, base_dir), width, height)

@@ -32,3 +32,6 @@ TURN_DATA_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
 # The run's identity (/curiosity/run_info): published once at start and latched, so a recorder
 # started before or after the first turn gets it.
 RUN_INFO_QOS = LATCHED_QOS
+# The bridge's arena (/cozmo/arena: the layout and its chance level): published once at start-up
+# and latched, as the run's identity is.
+ARENA_QOS = LATCHED_QOS
