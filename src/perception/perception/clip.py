@@ -6,32 +6,25 @@ CLIP's vision tower with its projection (transformers CLIPVisionModelWithProject
 ViT-B/32) embeds the box crop; the paper adds "width, height, and object location relative to
 the overall image" and writes the empty vector as [-1] * 519, so 7 positional features follow
 the 512: box width and height, the centre's x and y, the left and top edges (all divided by the
-frame's width or height) and the box's area fraction. The paper does not give their order;
-this is ours.
+frame's width or height) and the box's area fraction (perception.positional). The paper does
+not give their order; this is ours.
 """
 
 import numpy as np
 
 from perception.embedding import image_tensor, torch_device
 from perception.local_transformers import load_local, preprocessing
+from perception.positional import POSITION_FEATURES, position_features
 
 CLIP_MEAN = (0.48145466, 0.4578275, 0.40821073)
 CLIP_STD = (0.26862954, 0.26130258, 0.27577711)
-POSITION_FEATURES = ('width', 'height', 'centre_x', 'centre_y', 'left', 'top', 'area')
-
-
-def position_features(box, frame_shape):
-    """Return the 7 positional features of a (x, y, w, h) box, relative to the frame."""
-    x, y, w, h = box
-    height, width = frame_shape[:2]
-    return np.array([w / width, h / height, (x + w / 2) / width, (y + h / 2) / height,
-                     x / width, y / height, w * h / float(width * height)], dtype=np.float32)
 
 
 class ClipEmbedder:
     """CLIP image embedding of the box crop + 7 positional features ('CLIP+')."""
 
     name = 'clip'
+    positional = True   # its vector already ends with the 7 positional features
 
     def __init__(self, model_path, device='cpu', parameter='clip_model'):
         """Load a local CLIP checkpoint folder (a full CLIP model or its vision tower)."""

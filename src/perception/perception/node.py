@@ -34,7 +34,9 @@ from sensor_msgs.msg import Image, RegionOfInterest
 
 from perception.detection import from_box
 from perception.frames import decode_frame, FrameError
-from perception.pipeline import DETECTORS, EMBEDDERS, Perception, PerceptionConfig
+from perception.pipeline import (DETECTORS, EMBEDDERS, NOTHING_SEEN_RULES, Perception,
+                                 PerceptionConfig)
+from perception.positional import POSITION_FEATURES
 
 
 # name: (default, description, descriptor extras). One per PerceptionConfig field, plus the
@@ -67,6 +69,14 @@ PARAMETERS = {
     'clip_model': ('', 'clip embedder: folder of a CLIP checkpoint (save_pretrained layout)', {}),
     'dinov2_model': ('', 'dinov2 embedder: folder of a DINOv2 checkpoint (save_pretrained '
                      'layout)', {}),
+    'positional_features': (False, 'append the 7 positional features of the object box, '
+                            'relative to the frame (' + ', '.join(POSITION_FEATURES) + "), "
+                            "to the embedder's vector: the + of CLIP+ (clip has them already)",
+                            {}),
+    'nothing_seen': ('paper', "the vector when no object is isolated: 'paper' = all -1 (the "
+                     "paper's), 'embed_frame' = the embedding of the whole frame (+ zeros for "
+                     'the positional features); object_present stays false',
+                     dict(additional_constraints='one of: ' + ', '.join(NOTHING_SEEN_RULES))),
     'live': (False, f'follow {CAMERA_TOPIC} and publish every perceived frame on '
              f'{LIVE_OBSERVATION_TOPIC} (newest frame first, the rest dropped)', {}),
     'attach_frame': (False, 'live mode: copy the source frame into each Observation', {}),
@@ -114,7 +124,9 @@ class PerceptionNode(Node):
                 else 'live off')
         self.get_logger().info(
             f"perception up: detector '{config.detector}', embedder '{config.embedder}' "
-            f'({self._perception.dimension}-d), device {config.device}; serving '
+            f'({self._perception.dimension}-d), positional features '
+            f"{'on' if config.positional_features else 'off'}, nothing seen "
+            f"'{config.nothing_seen}', device {config.device}; serving "
             f'{PERCEIVE_SERVICE}; {mode}')
 
     def _warm_up(self):

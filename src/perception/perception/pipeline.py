@@ -3,8 +3,20 @@
 Perception: a frame in, at most one salient object, and its fixed-length sensory vector out.
 
 `Perception.from_config` builds the detector and embedder a configuration names (the node's
-parameters); `perceive` runs them. No object is the embedder's vector of -1s, object_present
-false. The torch back-ends are imported only when chosen, so threshold + presence needs no torch.
+parameters); `perceive` runs them. The torch back-ends are imported only when chosen, so
+threshold + presence needs no torch.
+
+Two options, both off by default so that the paper's presets keep their vectors bit for bit:
+
+- `positional_features`: the embedder's vector is followed by the 7 positional features of the
+  object's box (perception.positional: width, height, centre x, centre y, left, top, area, each
+  relative to the frame), the "+" of the paper's CLIP+; the vector is then dimension + 7 long.
+  The `clip` embedder already ends with them and gets nothing more.
+- `nothing_seen`: what the vector is when no object is isolated (object_present is false
+  either way). 'paper': the vector of -1s (curiosity_common.nothing_seen), all dimension (+ 7)
+  values of it, as the paper's [-1] * 519. 'embed_frame': the embedder's vector of the whole
+  frame (the view itself is the crop), followed by NO_BOX_FEATURES (zeros) where the vector has
+  the "+"; see `Perception.embed_empty_view` for why the curiosity core stays sound with it.
 """
 
 from dataclasses import dataclass, field, fields
@@ -12,10 +24,15 @@ import typing
 
 import numpy as np
 
-from curiosity_common.nothing_seen import nothing_seen_vector
+from curiosity_common.nothing_seen import is_nothing_seen, nothing_seen_vector
+
+from perception.detection import from_box
+from perception.positional import NO_BOX_FEATURES, position_features
 
 DETECTORS = ('threshold', 'sam', 'yolo')
 EMBEDDERS = ('efficientnet', 'clip', 'dinov2', 'presence')
+NOTHING_SEEN_RULES = ('paper', 'embed_frame')
+CHOICES = (('detector', DETECTORS), ('embedder', EMBEDDERS), ('nothing_seen', NOTHING_SEEN_RULES))
 
 
 @dataclass
@@ -37,6 +54,8 @@ class PerceptionConfig:
     efficientnet_weights: str = ''          # empty: the ImageNet weights the package ships
     clip_model: str = ''
     dinov2_model: str = ''
+    positional_features: bool = False       # append the box's 7 positional features (the "+")
+    nothing_seen: str = 'paper'             # no object: 'paper' (-1s) or 'embed_frame'
 
     @classmethod
     def names(cls):
@@ -89,38 +108,102 @@ def make_embedder(config):
     raise ValueError(f"parameter 'embedder' is '{config.embedder}'; expected one of {EMBEDDERS}")
 
 
-class Perception:
-    """One detector and one embedder."""
+def check_nothing_seen(rule, embedder):
+    """Raise ValueError naming the parameter unless ``rule`` suits the embedder named."""
+    if rule not in NOTHING_SEEN_RULES:
+        raise ValueError(f"parameter 'nothing_seen' is '{rule}'; expected one of "
+                         f'{NOTHING_SEEN_RULES}')
+    if rule == 'embed_frame' and embedder == 'presence':
+        # Its one value says "an object": an embedded empty view would claim one.
+        raise ValueError("parameter 'nothing_seen' is 'embed_frame' but embedder 'presence' "
+                         'has no image features to embed a view with; use nothing_seen:=paper '
+                         'or an image embedder')
 
-    def __init__(self, detector, embedder):
-        """Keep the two back-ends."""
+
+class Perception:
+    """One detector, one embedder, and the two options of the module doc."""
+
+    def __init__(self, detector, embedder, positional_features=False, nothing_seen='paper'):
+        """Keep the two back-ends and the options; raises ValueError for a bad option."""
+        check_nothing_seen(nothing_seen, embedder.name)
         self.detector = detector
         self.embedder = embedder
+        self.nothing_seen = nothing_seen
+        self.positional_features = bool(positional_features)
+        # Whether perceive appends the 7 features itself (clip carries them already).
+        self._append_position = self.positional_features and not getattr(
+            embedder, 'positional', False)
+        self._has_position = self._append_position or getattr(embedder, 'positional', False)
 
     @classmethod
     def from_config(cls, config):
         """Build the pipeline of a PerceptionConfig; raises ValueError / CheckpointError."""
-        for name, allowed in (('detector', DETECTORS), ('embedder', EMBEDDERS)):
+        for name, allowed in CHOICES:
             value = getattr(config, name)
             if value not in allowed:
                 raise ValueError(f"parameter '{name}' is '{value}'; expected one of {allowed}")
+        check_nothing_seen(config.nothing_seen, config.embedder)   # before loading anything
         if config.device != 'cpu':
             from perception.embedding import torch_device
             torch_device(config.device)   # fail before loading anything
-        return cls(make_detector(config), make_embedder(config))
+        return cls(make_detector(config), make_embedder(config), config.positional_features,
+                   config.nothing_seen)
 
     @property
     def dimension(self):
-        """Return the length of every vector this pipeline gives."""
-        return self.embedder.dimension
+        """Return the length of every vector this pipeline gives (+ 7 with positional)."""
+        return self.embedder.dimension + (len(NO_BOX_FEATURES) if self._append_position else 0)
+
+    def embed_object(self, frame, detection):
+        """Return the vector of an isolated object: the embedding (+ its box's 7 features)."""
+        vector = self.embedder.embed(frame, detection)
+        if self._append_position:
+            vector = np.concatenate([vector, position_features(detection.box, frame.shape)])
+        return vector.astype(np.float32, copy=False)
+
+    def embed_empty_view(self, frame):
+        """
+        Return the 'embed_frame' vector of a view with no object: the whole frame embedded.
+
+        The whole frame is the crop (and the mask, for dinov2); where the vector carries the
+        "+" its 7 values are NO_BOX_FEATURES (zeros: there is no box).
+
+        Why the curiosity core stays sound (curiosity_core.competence, .split_rules): they treat
+        only the all -1 vector apart (is_nothing_seen: cosine 1 between two of them, 0 with
+        anything else). This vector is never that one: with the "+" its 7 zeros are not -1;
+        EfficientNet-Lite's features are averages of ReLU6 outputs, >= 0; a CLIP or DINOv2
+        embedding within 1e-6 of -1 in all of its 384+ values is not an embedding of an image,
+        and perceive raises rather than let one through. So no special rule ever fires: the
+        competence exp(-2 (1 - cos)) compares a predicted and an observed vector that are both
+        embeddings or, for the prediction, a locally weighted linear fit of them (all -1 only by
+        a coincidence of every value), and the variance-of-cosine split sees plain cosines
+        between real embeddings, under which empty views of the arena are alike (high cosine,
+        low variance) and unlike object views. The cosine stays in [-1, 1] and the competence
+        in [e^-4, 1], as for object views. Only a run that mixes the two rules would compare a
+        -1 vector with an embedded empty view.
+        """
+        height, width = frame.shape[:2]
+        vector = self.embedder.embed(frame, from_box(frame, 0, 0, width, height, 0.0))
+        if self._append_position:
+            vector = np.concatenate([vector, NO_BOX_FEATURES])
+        elif self._has_position:   # clip: its last 7 are the whole frame's box, not "no box"
+            vector = np.concatenate([vector[:-len(NO_BOX_FEATURES)], NO_BOX_FEATURES])
+        vector = vector.astype(np.float32, copy=False)
+        if is_nothing_seen(vector):
+            raise ValueError(f"embedder '{self.embedder.name}' embedded an empty view as the "
+                             'all -1 "nothing seen" vector; the curiosity core would take it '
+                             'for no view at all')
+        return vector
 
     def perceive(self, frame):
         """Return the Percept of an RGB uint8 (height, width, 3) frame."""
         detection = self.detector.detect(frame)
-        if detection is None:
-            vector = nothing_seen_vector(self.embedder.dimension)
+        if detection is not None:
+            vector = self.embed_object(frame, detection)
+        elif self.nothing_seen == 'embed_frame':
+            vector = self.embed_empty_view(frame)
         else:
-            vector = self.embedder.embed(frame, detection)
+            vector = nothing_seen_vector(self.dimension)
         return Percept(object_present=detection is not None, vector=vector,
                        detector_name=self.detector.name, encoder_name=self.embedder.name,
                        detection=detection)

@@ -1,0 +1,116 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""The `positional_features` option: the "+" of CLIP+ appended to any embedder's vector."""
+
+import numpy as np
+from perception.clip import ClipEmbedder
+from perception.detection import from_box
+from perception.pipeline import Perception, PerceptionConfig
+from perception.positional import NO_BOX_FEATURES, position_features, POSITION_FEATURES
+from perception.presence import PresenceEmbedder
+from perception.synthetic import arena_frame
+import pytest
+
+FRAME_SHAPE = (240, 320, 3)
+# Box (x=32, y=48, w=64, h=96) in a 320x240 frame: width 64/320, height 96/240, centre
+# (32 + 32)/320 and (48 + 48)/240, left 32/320, top 48/240, area 64 * 96 / (320 * 240).
+BOX = (32, 48, 64, 96)
+BOX_FEATURES = np.array([0.2, 0.4, 0.2, 0.4, 0.1, 0.2, 0.08], np.float32)
+
+
+class BoxDetector:
+    """Always isolates BOX, or nothing when ``box`` is None."""
+
+    name = 'box'
+
+    def __init__(self, box=BOX):
+        self.box = box
+
+    def detect(self, frame):
+        if self.box is None:
+            return None
+        x, y, w, h = self.box
+        return from_box(frame, x, y, x + w, y + h, 1.0)
+
+
+@pytest.fixture(scope='module')
+def efficientnet():
+    from perception.efficientnet import EfficientNetEmbedder
+    return EfficientNetEmbedder()
+
+
+def test_the_seven_features_of_a_box_are_exact_and_in_the_documented_order():
+    assert POSITION_FEATURES == ('width', 'height', 'centre_x', 'centre_y', 'left', 'top',
+                                 'area')
+    features = position_features(BOX, FRAME_SHAPE)
+    assert features.dtype == np.float32 and np.array_equal(features, BOX_FEATURES)
+    assert position_features((0, 0, 320, 240), FRAME_SHAPE).tolist() == \
+        [1.0, 1.0, 0.5, 0.5, 0.0, 0.0, 1.0]
+    assert np.array_equal(NO_BOX_FEATURES, np.zeros(7, np.float32))
+
+
+def test_the_option_appends_the_box_features_to_the_embedders_vector():
+    frame = np.full(FRAME_SHAPE, 220, np.uint8)
+    perception = Perception(BoxDetector(), PresenceEmbedder(), positional_features=True)
+    assert perception.dimension == 1 + 7
+    percept = perception.perceive(frame)
+    assert percept.object_present and percept.detection.box == BOX
+    assert percept.vector.dtype == np.float32
+    assert np.array_equal(percept.vector, np.concatenate([[1.0], BOX_FEATURES]).astype(
+        np.float32))
+
+
+def test_efficientnet_plus_is_1287_d_and_its_first_1280_are_the_plain_vector(efficientnet):
+    frame, (x, y, w, h) = arena_frame(np.random.default_rng(11), 'china.jpg', (120, 140),
+                                      (90, 70))
+    plain = Perception(BoxDetector((x, y, w, h)), efficientnet)
+    plus = Perception(BoxDetector((x, y, w, h)), efficientnet, positional_features=True)
+    assert (plain.dimension, plus.dimension) == (1280, 1287)
+    vector = plus.perceive(frame).vector
+    assert vector.shape == (1287,) and vector.dtype == np.float32
+    assert np.array_equal(vector[:1280], plain.perceive(frame).vector)
+    assert np.array_equal(vector[1280:], position_features((x, y, w, h), frame.shape))
+
+
+def test_with_the_option_and_the_papers_rule_nothing_seen_is_all_minus_one(efficientnet):
+    frame = arena_frame(np.random.default_rng(12), None)[0]
+    for embedder, length in ((PresenceEmbedder(), 8), (efficientnet, 1287)):
+        perception = Perception(BoxDetector(None), embedder, positional_features=True)
+        percept = perception.perceive(frame)
+        assert not percept.object_present and percept.detection is None
+        assert np.array_equal(percept.vector, np.full(length, -1.0, np.float32))
+
+
+def test_off_by_default_the_vectors_are_the_embedders_own_bit_for_bit(efficientnet):
+    config = PerceptionConfig()
+    assert (config.positional_features, config.nothing_seen) == (False, 'paper')
+    frame, (x, y, w, h) = arena_frame(np.random.default_rng(13), 'flower.jpg')
+    perception = Perception(BoxDetector((x, y, w, h)), efficientnet)
+    detection = BoxDetector((x, y, w, h)).detect(frame)
+    assert np.array_equal(perception.perceive(frame).vector, efficientnet.embed(frame,
+                                                                                detection))
+    presence = Perception.from_config(PerceptionConfig(embedder='presence'))
+    assert presence.dimension == 1
+    assert presence.perceive(arena_frame(np.random.default_rng(14), None)[0]).vector.tolist() \
+        == [-1.0]
+
+
+def test_clip_already_has_the_plus_and_gets_it_once(models):
+    frame, (x, y, w, h) = arena_frame(np.random.default_rng(15), 'flower.jpg', (120, 100),
+                                      (80, 60))
+    embedder = ClipEmbedder(str(models / 'clip'))
+    perception = Perception(BoxDetector((x, y, w, h)), embedder, positional_features=True)
+    assert perception.dimension == 519
+    vector = perception.perceive(frame).vector
+    assert vector.shape == (519,)
+    assert np.array_equal(vector[512:], position_features((x, y, w, h), frame.shape))
+
+
+def test_the_option_is_a_parameter_of_the_config():
+    perception = Perception.from_config(PerceptionConfig(embedder='presence',
+                                                         positional_features=True))
+    assert perception.dimension == 8 and perception.positional_features
+    frame, _ = arena_frame(np.random.default_rng(16), 'china.jpg', (150, 140), (120, 90))
+    percept = perception.perceive(frame)
+    assert percept.object_present and percept.vector[0] == 1.0
+    assert np.array_equal(percept.vector[1:],
+                          position_features(percept.detection.box, frame.shape))
