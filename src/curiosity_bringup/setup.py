@@ -24,6 +24,7 @@ setup(
     entry_points={
         'console_scripts': [
             'experiment = curiosity_bringup.experiment:main',
+            'sweep = curiosity_bringup.sweep:main',
         ],
     },
 )
