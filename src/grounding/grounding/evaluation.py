@@ -18,15 +18,42 @@ held-out exemplars, averaged over ``n_shuffles`` seeded shuffles.
 A category whose training part has fewer than ``min_exemplars`` exemplars gets no classifier;
 it is listed as skipped, its held-out exemplars are not scored, its training ones still serve as
 negatives. Everything random flows from one seed (split, negatives, shuffles: three streams).
+
+Past the paper's figures, over every scored held-out exemplar (a prediction is *right* when
+its category is the actual one, exactly):
+
+* 95 % Wilson intervals of exact and same-object accuracy (scipy's binomtest);
+* ``expected_calibration_error``: 10 equal-width confidence bins ([0, 0.1), ..., [0.9, 1.0],
+  the last closed), sum over bins of count / n * |accuracy - mean confidence|; ``reliability``
+  lists the bins (low, high, count, mean_confidence, accuracy; the last two None when empty);
+* ``auroc_right_vs_wrong``: how well confidence ranks right above wrong predictions
+  (roc_auc_score; ties count one half; None when all are right or all wrong);
+* ``accuracy_at_80_coverage``: the accuracy of the ceil(0.8 n) most confident predictions.
+  Predictions tied at the cut-off confidence are taken pro rata: the tied group adds its mean
+  accuracy times the places left, i.e. the expectation over every order among them, so the
+  figure does not depend on the order the split drew them in (a constant confidence gives the
+  overall accuracy);
+* ``nothing_seen_to_object``: of the held-out exemplars whose own ground truth is 'none', the
+  share predicted into a category whose majority object is an object, with the counts;
+* ``confusion`` (category ids) and ``object_confusion`` (majority objects): actual vs
+  predicted counts (sklearn's confusion_matrix; rows actual, columns predicted);
+* ``options``: the WAC options the evaluation ran with.
 """
 
 from collections import Counter
 from dataclasses import asdict, dataclass, field
 import math
+import warnings
 
+from curiosity_common.ground_truth import NONE
 import numpy as np
+from scipy.stats import binomtest
+from sklearn.metrics import confusion_matrix, roc_auc_score
 
-from .wac import as_vectors, WordsAsClassifiers
+from .wac import as_vectors, DEFAULT_C_GRID, DEFAULT_CV_FOLDS, WordsAsClassifiers
+
+CALIBRATION_BINS = 10
+COVERAGE = 0.8
 
 
 @dataclass
@@ -39,6 +66,7 @@ class Prediction:
     confidence: float
     actual_object: object = None        # str, or None without ground truth
     predicted_object: object = None
+    exemplar_object: object = None      # what this exemplar's own frame shows, or None
 
 
 @dataclass
@@ -76,6 +104,17 @@ class Evaluation:
     exemplars_without_ground_truth: int = 0
     missing_exemplars: int = 0           # tree points whose turn never arrived
     turn_index: object = None
+    exact_accuracy_ci: object = None                    # [low, high], 95 % Wilson
+    same_object_accuracy_ci: object = None
+    expected_calibration_error: object = None
+    reliability: list = field(default_factory=list)     # per bin: low, high, count, ...
+    auroc_right_vs_wrong: object = None
+    accuracy_at_80_coverage: object = None
+    nothing_seen_to_object: object = None               # share, or None without such exemplars
+    nothing_seen_to_object_count: object = None         # [to an object category, of]
+    confusion: object = None                            # {labels, matrix}
+    object_confusion: object = None
+    options: dict = field(default_factory=dict)         # the WAC options used
 
     @property
     def evaluated_categories(self):
@@ -133,6 +172,77 @@ def majority_objects(y, objects):
     return majority, purity
 
 
+def wilson_interval(k, n):
+    """Return the 95 % Wilson interval [low, high] of k successes in n, or None when n is 0."""
+    if n == 0:
+        return None
+    ci = binomtest(int(k), int(n)).proportion_ci(confidence_level=0.95, method='wilson')
+    return [float(ci.low), float(ci.high)]
+
+
+def reliability_bins(confidence, right, bins=CALIBRATION_BINS):
+    """Return the equal-width bins of confidence in [0, 1] with their counts and accuracies."""
+    confidence = np.asarray(confidence, dtype=float)
+    right = np.asarray(right, dtype=float)
+    # Bin k holds [k / bins, (k + 1) / bins); 1.0 goes to the last bin.
+    index = np.minimum((confidence * bins).astype(int), bins - 1)
+    rows = []
+    for k in range(bins):
+        member = index == k
+        count = int(member.sum())
+        rows.append({'low': k / bins, 'high': (k + 1) / bins, 'count': count,
+                     'mean_confidence': float(confidence[member].mean()) if count else None,
+                     'accuracy': float(right[member].mean()) if count else None})
+    return rows
+
+
+def expected_calibration_error(confidence, right, bins=CALIBRATION_BINS):
+    """Return the ECE: sum over bins of count / n * |accuracy - mean confidence|; None if n 0."""
+    n = len(confidence)
+    if n == 0:
+        return None
+    return float(sum(b['count'] / n * abs(b['accuracy'] - b['mean_confidence'])
+                     for b in reliability_bins(confidence, right, bins) if b['count']))
+
+
+def auroc(confidence, right):
+    """Return the AUROC of confidence for right vs wrong, None when only one kind occurs."""
+    right = np.asarray(right, dtype=int)
+    if len(right) == 0 or right.min() == right.max():
+        return None
+    return float(roc_auc_score(right, np.asarray(confidence, dtype=float)))
+
+
+def accuracy_at_coverage(confidence, right, coverage=COVERAGE):
+    """
+    Return the accuracy of the ceil(coverage * n) most confident predictions (None if n 0).
+
+    The predictions tied at the cut-off are taken pro rata (their mean accuracy for the
+    places left): the expectation over every order among them.
+    """
+    confidence = np.asarray(confidence, dtype=float)
+    right = np.asarray(right, dtype=float)
+    n = len(confidence)
+    if n == 0:
+        return None
+    m = math.ceil(coverage * n - 1e-9)      # 1e-9: 0.8 * 10 must be 8 places, not 9
+    cut = np.sort(confidence)[::-1][m - 1]
+    above = confidence > cut
+    tied = confidence == cut
+    hits = right[above].sum() + (m - above.sum()) * right[tied].mean()
+    return float(hits / m)
+
+
+def confusion(actual, predicted, labels):
+    """Return {labels, matrix}: counts of actual (rows) vs predicted (columns) over labels."""
+    with warnings.catch_warnings():
+        # One label in both lists is no fault here: labels gives the matrix its shape.
+        warnings.simplefilter('ignore', UserWarning)
+        matrix = (confusion_matrix(actual, predicted, labels=labels) if len(actual) else
+                  np.zeros((len(labels), len(labels)), int))
+    return {'labels': list(labels), 'matrix': matrix.astype(int).tolist()}
+
+
 def _same_object(actual, predicted, majority):
     if actual == predicted:
         return True
@@ -141,13 +251,18 @@ def _same_object(actual, predicted, majority):
 
 
 def evaluate(X, y, turn_indices=None, objects=None, neighbour_rings=None, test_fraction=0.2,
-             seed=0, negative_ratio=1.0, min_exemplars=2, C=1.0, n_shuffles=100):
+             seed=0, negative_ratio=1.0, min_exemplars=2, C=1.0, n_shuffles=100,
+             scale_features=False, select_C='fixed', C_grid=DEFAULT_C_GRID,
+             cv_folds=DEFAULT_CV_FOLDS, negatives='rings', confidence='max',
+             calibration='sigmoid'):
     """
     Run the evaluation over exemplars X with categories y; return an :class:`Evaluation`.
 
     turn_indices: per exemplar, the turn it came from (for the table; default its row).
     objects: per exemplar, the object in view (str) or None where unknown; None = no truth.
-    neighbour_rings: as :meth:`WordsAsClassifiers.fit`.
+    neighbour_rings: as :meth:`WordsAsClassifiers.fit`. The options from scale_features on
+    are WordsAsClassifiers' (grounding.wac); WAC only ever fits on the training split, so its
+    cross-validations (C, calibration) run inside it, never on a held-out exemplar.
     """
     if not 0 < test_fraction < 1:
         raise ValueError(f'test_fraction must be in (0, 1), got {test_fraction}')
@@ -168,7 +283,12 @@ def evaluate(X, y, turn_indices=None, objects=None, neighbour_rings=None, test_f
     majority, purity = majority_objects(y, objects)
 
     model = WordsAsClassifiers(negative_ratio=negative_ratio, min_exemplars=min_exemplars,
-                               C=C, random_state=wac_seq)
+                               C=C, random_state=wac_seq, scale_features=scale_features,
+                               select_C=select_C, C_grid=C_grid, cv_folds=cv_folds,
+                               negatives=negatives, confidence=confidence,
+                               calibration=calibration)
+    model._check_parameters()       # a bad option is refused even when nothing trains
+    result.options = model.options()
     trained = set()
     if len(train):
         model.fit(X[train], y[train], neighbour_rings)
@@ -185,7 +305,7 @@ def evaluate(X, y, turn_indices=None, objects=None, neighbour_rings=None, test_f
     for i, p, conf in zip(scored, predicted, confidence):
         result.predictions.append(Prediction(
             int(turns[i]), int(y[i]), int(p), float(conf),
-            majority.get(int(y[i])), majority.get(int(p))))
+            majority.get(int(y[i])), majority.get(int(p)), objects[i]))
 
     first = {}
     for row in result.predictions:      # test is in split order: the first is a random draw
@@ -218,8 +338,39 @@ def evaluate(X, y, turn_indices=None, objects=None, neighbour_rings=None, test_f
                 [same(actual, s) for s in shuffles]))
             result.paper_same_object_hits = sum(
                 _same_object(r.actual, r.predicted, majority) for r in result.paper_table)
+    _confidence_metrics(result, trained, truth)
     if truth and purity:
         known = {c: sum(1 for i in np.flatnonzero(y == c) if objects[i] is not None)
                  for c in purity}
         result.purity = float(sum(purity[c] * known[c] for c in purity) / sum(known.values()))
     return result
+
+
+def _confidence_metrics(result, trained, truth):
+    """Fill the intervals, calibration, coverage, nothing-seen and confusion figures."""
+    rows = result.predictions
+    n = len(rows)
+    right = np.array([r.actual == r.predicted for r in rows], dtype=int)
+    confidence = np.array([r.confidence for r in rows], dtype=float)
+    result.exact_accuracy_ci = wilson_interval(right.sum(), n)
+    if truth and n:
+        same = sum(r.actual == r.predicted or (r.actual_object is not None and
+                                               r.actual_object == r.predicted_object)
+                   for r in rows)
+        result.same_object_accuracy_ci = wilson_interval(same, n)
+    result.expected_calibration_error = expected_calibration_error(confidence, right)
+    result.reliability = reliability_bins(confidence, right)
+    result.auroc_right_vs_wrong = auroc(confidence, right)
+    result.accuracy_at_80_coverage = accuracy_at_coverage(confidence, right)
+    labels = sorted(trained)
+    result.confusion = confusion([r.actual for r in rows], [r.predicted for r in rows], labels)
+    if not truth:
+        return
+    nothing = [r for r in rows if r.exemplar_object == NONE]
+    to_object = sum(r.predicted_object not in (None, NONE) for r in nothing)
+    result.nothing_seen_to_object_count = [to_object, len(nothing)]
+    result.nothing_seen_to_object = to_object / len(nothing) if nothing else None
+    known = [r for r in rows if r.actual_object is not None and r.predicted_object is not None]
+    names = sorted({r.actual_object for r in known} | {r.predicted_object for r in known})
+    result.object_confusion = confusion([r.actual_object for r in known],
+                                        [r.predicted_object for r in known], names)

@@ -31,7 +31,8 @@ import numpy as np
 from .category_tree import CategoryTree
 from .evaluation import evaluate
 from .lexicon import Lexicon, validate_word
-from .wac import as_vectors, NotTrainedError, WordsAsClassifiers
+from .wac import (as_vectors, DEFAULT_C_GRID, DEFAULT_CV_FOLDS, NotTrainedError,
+                  WordsAsClassifiers)
 
 # Ground truth comes per camera frame (~15 Hz while streaming); keep the latest frames only.
 MAX_GROUND_TRUTH_FRAMES = 200_000
@@ -41,13 +42,27 @@ AGREEING_TURNS = 3
 
 @dataclass
 class GroundingParameters:
-    """The WAC and evaluation parameters (the node's ROS parameters)."""
+    """The WAC and evaluation parameters (the node's ROS parameters); see grounding.wac."""
 
     negative_ratio: float = 1.0
     min_exemplars: int = 2
     test_fraction: float = 0.2
     seed: int = 0
     C: float = 1.0
+    scale_features: bool = False
+    select_C: str = 'fixed'
+    C_grid: tuple = DEFAULT_C_GRID
+    cv_folds: int = DEFAULT_CV_FOLDS
+    negatives: str = 'rings'
+    confidence: str = 'max'
+    calibration: str = 'sigmoid'
+
+    def wac_options(self):
+        """Return the options past the paper, as WordsAsClassifiers and evaluate take them."""
+        return {'scale_features': bool(self.scale_features), 'select_C': self.select_C,
+                'C_grid': tuple(float(c) for c in self.C_grid),
+                'cv_folds': int(self.cv_folds), 'negatives': self.negatives,
+                'confidence': self.confidence, 'calibration': self.calibration}
 
 
 @dataclass
@@ -202,7 +217,8 @@ class Grounder:
     def _training_key(self, y, turns):
         p = self.parameters
         return (tuple(y.tolist()), tuple(turns.tolist()),
-                p.negative_ratio, p.min_exemplars, p.C, p.seed)
+                p.negative_ratio, p.min_exemplars, p.C, p.seed,
+                tuple(sorted(p.wac_options().items())))
 
     def model(self):
         """Return the WAC trained on every exemplar, retraining when the data changed."""
@@ -211,7 +227,8 @@ class Grounder:
         if key != self._model_key:
             p = self.parameters
             model = WordsAsClassifiers(negative_ratio=p.negative_ratio,
-                                       min_exemplars=p.min_exemplars, C=p.C, random_state=p.seed)
+                                       min_exemplars=p.min_exemplars, C=p.C, random_state=p.seed,
+                                       **p.wac_options())
             if len(y):
                 model.fit(X, y, self.tree.all_neighbour_rings())
             self._model, self._model_key = model, key
@@ -261,7 +278,8 @@ class Grounder:
         p = self.parameters
         result = evaluate(X, y, turns, objects, self.tree.all_neighbour_rings(),
                           test_fraction=p.test_fraction, seed=p.seed,
-                          negative_ratio=p.negative_ratio, min_exemplars=p.min_exemplars, C=p.C)
+                          negative_ratio=p.negative_ratio, min_exemplars=p.min_exemplars, C=p.C,
+                          **p.wac_options())
         result.turn_index = self.tree.turn_index
         result.missing_exemplars = self.missing_exemplars()
         return result

@@ -45,14 +45,19 @@ from .grounder import Grounder, GroundingParameters
 from .lexicon import Lexicon, LexiconError
 from .repeats import RepeatFilter
 from .report import render_markdown
-from .wac import NotTrainedError
+from .wac import (CALIBRATIONS, check_C_grid, check_choice, CONFIDENCES, NEGATIVES,
+                  NotTrainedError, SELECT_C)
 
 # The bridge publishes ground truth per frame, reliable; a deeper queue here than its 50, so a
 # retraining wac does not lose frames' truths.
 GROUND_TRUTH_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                               history=HistoryPolicy.KEEP_LAST)
 
-TUNABLE = ('negative_ratio', 'min_exemplars', 'test_fraction', 'seed', 'C')
+TUNABLE = ('negative_ratio', 'min_exemplars', 'test_fraction', 'seed', 'C', 'scale_features',
+           'select_C', 'C_grid', 'cv_folds', 'negatives', 'confidence', 'calibration')
+# The string parameters whose value must be one of a list (rclpy's descriptors cannot say so).
+CHOICES = {'select_C': SELECT_C, 'negatives': NEGATIVES, 'confidence': CONFIDENCES,
+           'calibration': CALIBRATIONS}
 
 
 class WacNode(Node):
@@ -104,19 +109,66 @@ class WacNode(Node):
         self.declare_parameter('C', 1.0, ParameterDescriptor(
             description='inverse L2 regularisation strength of each logistic regression',
             floating_point_range=float_range(1e-4, 1e4)))
+        defaults = GroundingParameters()
+        self.declare_parameter('scale_features', defaults.scale_features, ParameterDescriptor(
+            description='standardise the features (one scaler over the training rows) before '
+                        'the classifiers; false = raw vectors (the paper)'))
+        self.declare_parameter('select_C', defaults.select_C, ParameterDescriptor(
+            description="'fixed' = every classifier uses C (the paper); 'cv' = per classifier "
+                        'the C of C_grid with the best cross-validated log-loss over its '
+                        'training rows'))
+        self.declare_parameter('C_grid', list(defaults.C_grid), ParameterDescriptor(
+            description="the Cs select_C 'cv' chooses from (each > 0)"))
+        self.declare_parameter('cv_folds', defaults.cv_folds, ParameterDescriptor(
+            description="folds of the cross-validations (select_C 'cv', confidence "
+                        "'calibrated'); fewer when a class has fewer rows",
+            integer_range=int_range(2, 20)))
+        self.declare_parameter('negatives', defaults.negatives, ParameterDescriptor(
+            description="where negatives come from: 'rings' = nearest categories first (the "
+                        "paper), 'all' = uniformly from every other category, 'mix' = half "
+                        'each'))
+        self.declare_parameter('confidence', defaults.confidence, ParameterDescriptor(
+            description="'max' = the best one-vs-rest probability (the paper), 'normalised' = "
+                        "it over the sum of all, 'calibrated' = P(right) learnt by "
+                        'cross-validation within the training rows'))
+        self.declare_parameter('calibration', defaults.calibration, ParameterDescriptor(
+            description="calibrator of confidence 'calibrated': 'sigmoid' (Platt) or "
+                        "'isotonic'"))
+        self._check_options({name: self.get_parameter(name).value for name in TUNABLE})
         self.declare_parameter('lexicon_file', '', ParameterDescriptor(
             description='JSON (or YAML) file the words are loaded from at start and saved to '
                         'after each label; empty = words kept in memory and on the topic only',
             read_only=True))
 
+    @staticmethod
+    def _check_options(values):
+        """Raise ValueError naming the parameter when a choice or the C grid is not valid."""
+        for name, choices in CHOICES.items():
+            if name in values:
+                try:
+                    check_choice(name, values[name], choices)
+                except ValueError as error:
+                    raise ValueError(f"parameter '{name}': {error}") from None
+        if 'C_grid' in values:
+            try:
+                check_C_grid(values['C_grid'])
+            except ValueError as error:
+                raise ValueError(f"parameter 'C_grid': {error}") from None
+
     def _grounding_parameters(self, overrides=None):
         values = {name: self.get_parameter(name).value for name in TUNABLE}
         values.update(overrides or {})
+        values['C_grid'] = tuple(float(c) for c in values['C_grid'])
         return GroundingParameters(**values)
 
     def _on_parameters_set(self, parameters):
-        # Ranges are enforced by rclpy from the descriptors; the next request retrains.
+        # Ranges and types are enforced by rclpy from the descriptors, the choices here; the
+        # next request retrains.
         changes = {p.name: p.value for p in parameters if p.name in TUNABLE}
+        try:
+            self._check_options(changes)
+        except ValueError as error:
+            return SetParametersResult(successful=False, reason=str(error))
         if changes:
             self.grounder.parameters = self._grounding_parameters(changes)
         return SetParametersResult(successful=True)

@@ -17,6 +17,45 @@ def table(header, rows):
     return '\n'.join(lines)
 
 
+def _interval(value, ci):
+    if value is None:
+        return 'n/a'
+    if ci is None:
+        return _pct(value)
+    return f'{_pct(value)} [{100.0 * ci[0]:.1f}, {100.0 * ci[1]:.1f}]'
+
+
+def _number(value, digits=3):
+    return 'n/a' if value is None else f'{value:.{digits}f}'
+
+
+def _nothing_seen(e):
+    if e.nothing_seen_to_object_count is None:
+        return 'n/a'
+    k, n = e.nothing_seen_to_object_count
+    return f'{k}/{n} = {_pct(e.nothing_seen_to_object)}' if n else '0/0'
+
+
+def _options(options):
+    if not options:
+        return ''
+    shown = []
+    for name, value in options.items():
+        if isinstance(value, (list, tuple)):
+            value = '[' + ', '.join(f'{v:g}' for v in value) + ']'
+        shown.append(f'{name} {value}')
+    return 'WAC options: ' + ', '.join(shown) + '.'
+
+
+def _matrix(title, data):
+    if not data or not data['labels']:
+        return []
+    labels = [str(v) for v in data['labels']]
+    rows = [[labels[i]] + list(counts) for i, counts in enumerate(data['matrix'])]
+    return [f'## {title}', '', 'Rows: actual; columns: predicted.', '',
+            table(['actual \\ predicted'] + labels, rows), '']
+
+
 def _verdict(row):
     if row.actual == row.predicted:
         return 'exact'
@@ -36,6 +75,8 @@ def render_markdown(evaluation, title='WAC evaluation'):
     lines = [f'# {title}{at_turn}', '',
              f'Seed {e.seed}; per category {100 * (1 - e.test_fraction):.0f} / '
              f'{100 * e.test_fraction:.0f} train / held-out split.', '']
+    if e.options:
+        lines += [_options(e.options), '']
     summary = [
         ('categories (with exemplars)', len(e.categories)),
         ('categories evaluated (with a classifier)', k),
@@ -52,6 +93,14 @@ def render_markdown(evaluation, title='WAC evaluation'):
          'n/a' if e.random_baseline is None else f'1/{k} = {_pct(e.random_baseline)}'),
         ('shuffled-prediction baseline, exact', _pct(e.shuffled_exact_accuracy)),
         ('shuffled-prediction baseline, same object', _pct(e.shuffled_same_object_accuracy)),
+        ('exact accuracy, 95 % Wilson interval',
+         _interval(e.exact_accuracy, e.exact_accuracy_ci)),
+        ('same-object accuracy, 95 % Wilson interval',
+         _interval(e.same_object_accuracy, e.same_object_accuracy_ci)),
+        ('expected calibration error (10 bins)', _number(e.expected_calibration_error)),
+        ('AUROC of confidence, right vs wrong', _number(e.auroc_right_vs_wrong)),
+        ('accuracy of the 80 % most confident', _pct(e.accuracy_at_80_coverage)),
+        ("'nothing seen' exemplars put in an object's category", _nothing_seen(e)),
         ('exemplars without ground truth', e.exemplars_without_ground_truth),
         ('tree points whose turn never arrived', e.missing_exemplars),
     ]
@@ -69,4 +118,13 @@ def render_markdown(evaluation, title='WAC evaluation'):
                       f'{c.hits}/{c.test}' if c.trained else '',
                       'yes' if c.trained else 'no: ' + e.skipped.get(c.category_id, ''))
                      for c in e.categories])]
-    return '\n'.join(lines) + '\n'
+    lines.append('')
+    if any(b['count'] for b in e.reliability):
+        lines += ['## Reliability (the 10 confidence bins that hold predictions; exact hits)', '',
+                  table(('confidence', 'predictions', 'mean confidence', 'accuracy'),
+                        [(f"[{b['low']:.1f}, {b['high']:.1f}{']' if b['high'] >= 1 else ')'}",
+                          b['count'], _number(b['mean_confidence']), _pct(b['accuracy']))
+                         for b in e.reliability if b['count']]), '']
+    lines += _matrix('Confusion (categories)', e.confusion)
+    lines += _matrix('Confusion (majority objects)', e.object_confusion)
+    return '\n'.join(lines).rstrip('\n') + '\n'
