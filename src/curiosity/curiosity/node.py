@@ -21,6 +21,7 @@ completes, so callbacks (the pose, action and service responses) are never block
 import gc
 import json
 import threading
+import time
 
 from curiosity.messages import tree_message, turn_message
 from curiosity.parameters import agent_config, agent_specs, declare
@@ -42,6 +43,9 @@ import rclpy
 from rclpy.duration import Duration
 from rclpy.node import Node
 from sensor_msgs.msg import Image
+
+# How long, at shutdown, the turn data waits for its subscribers' acknowledgements.
+ACK_TIMEOUT_S = 10.0
 
 
 class CuriosityNode(Node):
@@ -157,9 +161,27 @@ class CuriosityNode(Node):
     # -- the loop -------------------------------------------------------------------------
 
     def drain(self, executor):
-        """Stop the turn loop (it polls the stop flag at least every 0.2 s)."""
+        """
+        Stop the turn loop (it polls the stop flag at least every 0.2 s), then deliver.
+
+        A reliable sample that a subscriber has not yet acknowledged dies with this process:
+        a recorder slowed by a busy machine lost the last turns of runs stopped right after
+        their last turn. So the turn data waits for every subscriber's acknowledgement first,
+        at most ACK_TIMEOUT_S in all.
+        """
         self._stop.set()
         self._thread.join(timeout=5.0)
+        if executor is None:
+            return
+        deadline = time.monotonic() + ACK_TIMEOUT_S
+        for publisher in (self._turn_publisher, self._tree_publisher,
+                          self._observation_publisher, self._frame_publisher):
+            left = deadline - time.monotonic()
+            if left <= 0 or not publisher.wait_for_all_acked(Duration(seconds=left)):
+                self.get_logger().warning(
+                    f'{publisher.topic_name}: not every subscriber acknowledged the last '
+                    f'messages within {ACK_TIMEOUT_S:g} s; a recorder may miss them')
+                break
 
     def finish(self):
         """Return a one-line account of the run, for the shutdown line."""

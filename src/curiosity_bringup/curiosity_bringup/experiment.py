@@ -259,7 +259,8 @@ class Runner:
         result = dict(preset=plan.preset, seed=plan.seed, turns_requested=plan.turns,
                       run_id=plan.run_id, domain_id=self.domain_id, notes=list(plan.notes),
                       detector=plan.perception['detector'],
-                      embedder=plan.perception['embedder'], recorder=plan.recorder,
+                      embedder=plan.perception['embedder'], perception=dict(plan.perception),
+                      recorder=plan.recorder,
                       layout=plan.layout or 'paper_arena (the default)',
                       wac=dict(plan.wac), overrides=dict(plan.overrides),
                       started=time.strftime('%Y-%m-%d %H:%M:%S'), interrupted=False)

@@ -38,7 +38,7 @@ NODES = ('recorder', 'wac', 'bridge', 'perception', 'curiosity')
 # The options of ours (experiment2_grounding), chosen by a sweep on development seeds:
 # docs/grounding.md says which sweep and what each option gave.
 OUR_PERCEPTION = dict(positional_features=True, nothing_seen='embed_frame')
-OUR_WAC = dict(scale_features=True, select_C='cv', negatives='mix', confidence='calibrated')
+OUR_WAC = dict(scale_features=True, negatives='all', confidence='calibrated')
 # Domains the runner picks from when none is given: clear of 0 (users' default) and of the
 # tests' 100-199; Fast DDS accepts up to 232.
 DOMAIN_BASE, DOMAIN_SPAN = 200, 32

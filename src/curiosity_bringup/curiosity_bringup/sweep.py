@@ -475,7 +475,7 @@ def experiment_has_layout():
 def _parser():
     parser = argparse.ArgumentParser(
         prog='sweep', description='Run presets x arenas x seeds (resumable), then one table of '
-        'every metric with its 95 %% confidence interval over seeds, and a plot.')
+        'every metric with its 95 % confidence interval over seeds, and a plot.')
     parser.add_argument('--presets', default='experiment2',
                         help='comma-separated presets (default experiment2)')
     parser.add_argument('--seeds', default='0-4', help="seeds: '0-4', '0,3,7' (default 0-4)")
