@@ -20,7 +20,6 @@ bags and metrics are unpacked here, under DIR/runs/, and the table is made here.
 
 import argparse
 import contextlib
-import dataclasses
 import io
 import os
 import pathlib
@@ -466,12 +465,6 @@ def shipped_arenas():
     return {p.stem: p.resolve() for p in sorted(default.parent.glob('*.yaml'))}, default
 
 
-def experiment_has_layout():
-    """Whether this workspace's experiment runner takes --layout."""
-    from curiosity_bringup import experiment
-    return '--layout' in experiment._parser()._option_string_actions
-
-
 def _parser():
     parser = argparse.ArgumentParser(
         prog='sweep', description='Run presets x arenas x seeds (resumable), then one table of '
@@ -508,7 +501,7 @@ def main(argv=None):
     try:
         presets = parse_presets(args.presets, PRESET_NAMES)
         seeds = parse_seeds(args.seeds)
-        shipped, default_layout = shipped_arenas()
+        shipped, _ = shipped_arenas()
         arenas = resolve_arenas(args.arenas, shipped)
         if args.turns < 1:
             raise ValueError(f'turns must be >= 1 (got {args.turns})')
@@ -516,19 +509,11 @@ def main(argv=None):
         check_concurrency(jobs, args.domain_base)
         if args.local_cluster is not None:
             check_concurrency(args.local_cluster, args.domain_base)
-        if not experiment_has_layout():
-            others = [a for a, p in arenas.items() if p != default_layout]
-            if others:
-                raise ValueError('this experiment runner has no --layout option: only the '
-                                 f"paper's arena can run (not {', '.join(others)})")
     except ValueError as error:
         print(f'sweep: {error}', file=sys.stderr)
         return 2
     out = pathlib.Path(args.out)
     grid = make_grid(presets, arenas, seeds, out)
-    if not experiment_has_layout():
-        # The paper's arena is the runner's default: passing no --layout runs it.
-        grid = [dataclasses.replace(r, layout='') for r in grid]
     todo = [r for r in grid if not done(r)]
     extra = ['--stall-timeout', str(args.stall_timeout)] if args.stall_timeout else []
     print(f'sweep: {len(grid)} runs ({len(presets)} presets x {len(arenas)} arenas x '
