@@ -33,7 +33,8 @@ from curiosity_bag.run_metadata import (arena_custom_data, encode_run_info, git_
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.run_id import check_run_id, make_run_id
-from curiosity_common.topics import ARENA_TOPIC, RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC
+from curiosity_common.topics import (ARENA_TOPIC, GROUND_TRUTH_TOPIC, RUN_INFO_TOPIC, TREE_TOPIC,
+                                     TURN_TOPIC)
 from curiosity_msgs.msg import Arena, GroundTruth, InterestTree, Observation, RunInfo, Turn
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
@@ -49,6 +50,12 @@ MESSAGE_CLASSES = {'curiosity_msgs/msg/Turn': Turn,
                    'curiosity_msgs/msg/RunInfo': RunInfo, 'curiosity_msgs/msg/Arena': Arena,
                    'sensor_msgs/msg/Image': Image,
                    'std_msgs/msg/String': String}
+
+
+# At a stop request, the recorder goes on writing what arrives until no run data (anything but
+# the bridge's ground-truth stream) came for DRAIN_QUIET_S, at most DRAIN_TIMEOUT_S.
+DRAIN_QUIET_S = 0.5
+DRAIN_TIMEOUT_S = 5.0
 
 
 def _qos(depth, transient_local):
@@ -113,6 +120,7 @@ class RecorderNode(Node):
                              'expected the folder that holds the run bags')
         self.turns = 0
         self.snapshots = 0
+        self.run_messages = 0               # every message but ground truth (see drain)
         self.writer = None
         self.failed = None               # why writing stopped, if it did
         self.run = None                  # the run's RunInfo, once it came
@@ -175,6 +183,8 @@ class RecorderNode(Node):
 
     def _on_message(self, topic, data):
         stamp = self.get_clock().now().nanoseconds
+        if topic != GROUND_TRUTH_TOPIC:
+            self.run_messages += 1
         if topic == TURN_TOPIC:
             self.turns += 1
         elif topic == TREE_TOPIC:
@@ -229,6 +239,22 @@ class RecorderNode(Node):
         leaves = sum(1 for region in tree.regions if region.is_leaf)
         self.get_logger().info(f'interest tree at turn {tree.turn_index}: {len(tree.regions)} '
                                f'regions, {leaves} categories; {self.turns} turns recorded')
+
+    def drain(self, executor):
+        """
+        Write what is still queued before closing.
+
+        A Ctrl-C often comes right after a run's last turn (a runner, a test, a user), while
+        the last turns sit in the subscriptions' queues of a recorder slowed by a busy machine:
+        stopping at once lost them (a resumed run's bag held 1 of its 10 turns).
+        """
+        start = time.monotonic()
+        quiet_since, seen = start, self.run_messages
+        while (time.monotonic() - quiet_since < DRAIN_QUIET_S
+               and time.monotonic() - start < DRAIN_TIMEOUT_S):
+            executor.spin_once(timeout_sec=0.05)
+            if self.run_messages != seen:
+                seen, quiet_since = self.run_messages, time.monotonic()
 
     def finish(self):
         """Write what is held, close the bag; return a one-line account."""

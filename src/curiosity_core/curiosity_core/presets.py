@@ -8,7 +8,7 @@ The experiment presets of the paper, as AgentConfig values: the algorithm's side
 | experiment1 | CLIP+ or the default embedder     | cosine              | best interest   |
 | experiment2 | CLIP+ or the default embedder     | cosine              | variance cosine |
 | experiment3 | SAM + DINOv2 or the defaults      | cosine              | variance cosine |
-| experiment2_grounding | experiment 2's, with the options for grounding | cosine | variance cosine |
+| experiment2_grounding (ours) | experiment 2's + options | cosine | variance cosine |
 
 All: max region size 30, epsilon-greedy with eps 0.1, progress window 10 (the paper), max depth
 20 and LWLR k 10 (Explauto's defaults). The baseline's competence is Explauto's interest-tree
