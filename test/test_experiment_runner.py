@@ -131,3 +131,26 @@ def test_bad_arguments(ros_env, argv, message):
     done = subprocess.run(['ros2', 'run', 'curiosity_bringup', 'experiment', *argv], env=ros_env,
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 2 and message in done.stderr, done.stderr
+
+
+def test_the_arena_a_run_asked_for_reaches_its_bag_and_report(ros_env, tmp_path):
+    from curiosity_bag.bag_reader import RunBag
+    runner = _runner(ros_env, tmp_path, 10, '--layout', 'close_pair')
+    try:
+        output, _ = runner.communicate(timeout=120)
+    finally:
+        if runner.poll() is None:
+            runner.kill()
+            runner.wait()
+    assert runner.returncode == 0, output
+    bag = _bag(tmp_path)
+    arena = RunBag(bag).arena
+    assert arena['source'].endswith('close_pair.yaml')
+    assert [o['name'] for o in arena['layout']['objects']] == ['toy_cat', 'duck', 'elephant']
+    assert 0.4 < arena['object_in_view_share'] < 0.55
+    meta = yaml.safe_load((bag / 'metadata.yaml').read_text())
+    custom = meta['rosbag2_bagfile_information']['custom_data']
+    assert custom['arena_sha256'] == arena['sha256']
+    assert yaml.safe_load((bag / 'experiment.yaml').read_text())['layout'] == arena['source']
+    page = (bag / 'report' / 'index.md').read_text()
+    assert '`close_pair.yaml`' in page and 'from the arena' in page
