@@ -247,8 +247,9 @@ def write_plot(rows, path, metrics=None):
     by = {(r['arena'], r['preset'], r['metric']): r for r in rows}
     if not names or not arenas:
         return None
+    height = 2.6 * len(arenas) + 0.6
     figure, axes = pyplot.subplots(len(arenas), len(names), squeeze=False,
-                                   figsize=(3.2 * len(names) + 0.8, 2.6 * len(arenas) + 0.6))
+                                   figsize=(3.2 * len(names) + 0.8, height))
     colours = pyplot.get_cmap('tab10').colors
     jitter = np.random.default_rng(0)      # the dots' spread only, fixed so the plot is stable
     for i, arena in enumerate(arenas):
@@ -279,7 +280,7 @@ def write_plot(rows, path, metrics=None):
             if j == 0:
                 ax.set_ylabel(arena, fontsize=9)
     figure.suptitle('Sweep: mean over seeds, 95 % CI (whiskers), seeds (dots)', fontsize=10)
-    figure.tight_layout()
+    figure.tight_layout(rect=(0, 0, 1, 1 - 0.45 / height))   # room for the suptitle
     figure.savefig(path, dpi=110)
     pyplot.close(figure)
     return pathlib.Path(path)
