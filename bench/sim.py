@@ -1,6 +1,7 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-Benchmark of the simulator: frames rendered per second, and one motion through the action.
+Benchmark of the simulator: frames rendered per second, the chance level of each shipped
+arena, and one motion through the action.
 
 Usage (from the repository root, after `source ros2_ws/setup.bash`):
     python bench/sim.py [--frames 500] [--motions 50]
@@ -8,7 +9,9 @@ Usage (from the repository root, after `source ros2_ws/setup.bash`):
 It renders --frames frames of the paper's arena at headings all around (noise on), then starts
 `ros2 run cozmo_bridge bridge` (instant motions) on a DDS domain of its own, localhost only,
 and times --motions ExecuteMotion goals end to end from this process: send goal, accepted,
-feedback, result with the frame. Targets: render < 5 ms; one simulated turn < 20 ms.
+feedback, result with the frame. Targets: render < 5 ms; one simulated turn < 20 ms. The
+chance level (`cozmo_bridge.sim.chance.chance_level`, run once at the bridge's start-up) is
+timed in CPU seconds, best of three, per shipped arena.
 """
 
 import argparse
@@ -34,6 +37,19 @@ def bench_render(frames):
     median = statistics.median(times)
     print(f'render: {frames} frames 320x240, median {median * 1e3:.2f} ms, '
           f'p95 {sorted(times)[int(0.95 * frames)] * 1e3:.2f} ms -> {1 / median:.0f} frames/s')
+
+
+def bench_chance(repeats=3):
+    from cozmo_bridge.sim.chance import chance_level
+    from cozmo_bridge.sim.layout import default_layout_path, load_layout
+    for path in sorted(default_layout_path().parent.glob('*.yaml')):
+        layout, best = load_layout(path), float('inf')
+        for _ in range(repeats):
+            start = time.process_time()
+            level = chance_level(layout)
+            best = min(best, time.process_time() - start)
+        print(f'chance level: {path.stem}, {level.object_in_view_share:.3f} of '
+              f'{level.commands} commands, {best:.3f} s CPU (best of {repeats})')
 
 
 def bench_action(motions):
@@ -90,6 +106,7 @@ def main():
     parser.add_argument('--motions', type=int, default=50)
     args = parser.parse_args()
     bench_render(args.frames)
+    bench_chance()
     bench_action(args.motions)
 
 

@@ -35,9 +35,9 @@ def _runner(ros_env, out, turns, *extra):
         env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 
-def _run(ros_env, out, turns):
+def _run(ros_env, out, turns, *extra):
     """Run the experiment runner to its end; return its output, asserting it exited 0."""
-    runner = _runner(ros_env, out, turns)
+    runner = _runner(ros_env, out, turns, *extra)
     try:
         output, _ = runner.communicate(timeout=120)
     finally:
@@ -135,14 +135,7 @@ def test_bad_arguments(ros_env, argv, message):
 
 def test_the_arena_a_run_asked_for_reaches_its_bag_and_report(ros_env, tmp_path):
     from curiosity_bag.bag_reader import RunBag
-    runner = _runner(ros_env, tmp_path, 10, '--layout', 'close_pair')
-    try:
-        output, _ = runner.communicate(timeout=120)
-    finally:
-        if runner.poll() is None:
-            runner.kill()
-            runner.wait()
-    assert runner.returncode == 0, output
+    _run(ros_env, tmp_path, 10, '--layout', 'close_pair')
     bag = _bag(tmp_path)
     arena = RunBag(bag).arena
     assert arena['source'].endswith('close_pair.yaml')

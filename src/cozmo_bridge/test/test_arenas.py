@@ -100,16 +100,14 @@ def test_the_cheap_ground_truth_is_the_renders():
             assert renderer.in_view(pose) == renderer.render(pose).in_view
 
 
-def test_chance_of_the_shipped_arenas_is_quick_and_the_empty_arenas_is_zero():
+def test_chance_of_the_paper_arena_adds_up_and_the_empty_arenas_is_zero():
     empty = chance_level(load_layout(EMPTY))
     assert empty.object_in_view_share == 0.0 and empty.object_shares == {}
     assert empty.commands == 72 * 8
-    start = time.monotonic()
+    # Its cost is a benchmark's (bench/sim.py), not a test's: a timed test flakes when busy.
     paper = chance_level(load_layout())
-    elapsed = time.monotonic() - start
     assert 0.3 < paper.object_in_view_share < 0.6
     assert paper.object_in_view_share == pytest.approx(sum(paper.object_shares.values()))
-    assert elapsed < 5.0        # well under 1 s on an idle core; CI machines are shared
 
 
 def test_the_empty_arena_recentres_moves_captures_and_renders():

@@ -129,7 +129,7 @@ def shipped_layouts():
     """Return {name: path} of the arenas the bridge ships (its config/ folder)."""
     from cozmo_bridge.sim.layout import default_layout_path
     folder = default_layout_path().parent
-    return {path.stem: path for path in sorted(folder.glob('*.yaml'))}
+    return {path.stem: path.resolve() for path in sorted(folder.glob('*.yaml'))}
 
 
 def resolve_layout(layout):

@@ -34,6 +34,7 @@ import time
 
 import yaml
 
+from curiosity_bringup.experiment_plan import shipped_layouts
 from curiosity_bringup.sweep_plan import (check_concurrency, clock, DOMAIN_BASE, done,
                                           eta_s, experiment_argv, LOG_FILE, make_grid,
                                           metrics_path, parse_presets, parse_seeds,
@@ -458,13 +459,6 @@ def write_tables(runs, out, title='Sweep'):
 
 # --- the command -----------------------------------------------------------------------------
 
-def shipped_arenas():
-    """Return {name: path} of the arenas the bridge ships, and the paper's (default) file."""
-    from cozmo_bridge.sim.layout import default_layout_path
-    default = default_layout_path().resolve()
-    return {p.stem: p.resolve() for p in sorted(default.parent.glob('*.yaml'))}, default
-
-
 def _parser():
     parser = argparse.ArgumentParser(
         prog='sweep', description='Run presets x arenas x seeds (resumable), then one table of '
@@ -501,7 +495,7 @@ def main(argv=None):
     try:
         presets = parse_presets(args.presets, PRESET_NAMES)
         seeds = parse_seeds(args.seeds)
-        shipped, _ = shipped_arenas()
+        shipped = shipped_layouts()
         arenas = resolve_arenas(args.arenas, shipped)
         if args.turns < 1:
             raise ValueError(f'turns must be >= 1 (got {args.turns})')

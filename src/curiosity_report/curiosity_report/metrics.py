@@ -360,6 +360,24 @@ def _predicted_pairs(evaluation, actual, predicted):
     return pairs
 
 
+def _confusion(evaluation, field, actual, predicted, cast, order, notes):
+    """
+    Return (labels, matrix, source) of the evaluation's `field`, else counted from predictions.
+
+    cast and order make the labels of the predictions' (actual, predicted) pairs; None when
+    there is neither.
+    """
+    given = _given_matrix(evaluation.get(field), field, notes)
+    if given is not None:
+        return (*given, 'wac')
+    pairs = [(cast(a), cast(p)) for a, p in _predicted_pairs(evaluation, actual, predicted)]
+    if not pairs:
+        return None
+    labels = sorted({v for pair in pairs for v in pair}, key=order)
+    matrix = confusion_matrix([a for a, _ in pairs], [p for _, p in pairs], labels=labels)
+    return labels, matrix, 'predictions'
+
+
 def category_confusion(evaluation, majority, notes):
     """
     Return the WAC confusion matrix of categories (rows actual, columns predicted), or None.
@@ -369,17 +387,10 @@ def category_confusion(evaluation, majority, notes):
     """
     if evaluation is None:
         return None
-    given = _given_matrix(evaluation.get('confusion'), 'confusion', notes)
-    source = 'wac'
-    if given is None:
-        pairs = _predicted_pairs(evaluation, 'actual', 'predicted')
-        if not pairs:
-            return None
-        labels = sorted({int(a) for a, _ in pairs} | {int(p) for _, p in pairs})
-        given = labels, confusion_matrix([int(a) for a, _ in pairs],
-                                         [int(p) for _, p in pairs], labels=labels)
-        source = 'predictions'
-    labels, matrix = given
+    found = _confusion(evaluation, 'confusion', 'actual', 'predicted', int, None, notes)
+    if found is None:
+        return None
+    labels, matrix, source = found
     return dict(labels=labels, names=[majority.get(int(c), '?') if _is_int(c) else '?'
                                       for c in labels], matrix=matrix, source=source)
 
@@ -396,18 +407,12 @@ def object_confusion(evaluation, notes):
     """Return the WAC confusion matrix over objects (actual object vs predicted), or None."""
     if evaluation is None:
         return None
-    given = _given_matrix(evaluation.get('object_confusion'), 'object_confusion', notes)
-    source = 'wac'
-    if given is None:
-        pairs = _predicted_pairs(evaluation, 'actual_object', 'predicted_object')
-        if not pairs:
-            return None
-        # Objects by name, 'nothing seen' last.
-        labels = sorted({str(v) for pair in pairs for v in pair}, key=lambda n: (n == NONE, n))
-        given = labels, confusion_matrix([str(a) for a, _ in pairs],
-                                         [str(p) for _, p in pairs], labels=labels)
-        source = 'predictions'
-    labels, matrix = given
+    # Objects by name, 'nothing seen' last.
+    found = _confusion(evaluation, 'object_confusion', 'actual_object', 'predicted_object', str,
+                       lambda n: (n == NONE, n), notes)
+    if found is None:
+        return None
+    labels, matrix, source = found
     return dict(labels=[str(v) for v in labels], names=[str(v) for v in labels], matrix=matrix,
                 source=source)
 
