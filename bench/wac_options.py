@@ -6,7 +6,7 @@ What WAC's options do on recorded runs: each bag re-evaluated under each option 
     python bench/wac_options.py FOLDER... [--sets paper,scale+all+cal] [--jsonl OUT.jsonl]
 
 Every run bag under the FOLDERs (a folder with metadata.yaml and experiment.yaml) is read once:
-its turns' observed vectors, its last interest-tree snapshot and the simulator's ground truth
+its turns' observed vectors, its interest tree after the last turn and the simulator's ground truth
 go into a `grounding.grounder.Grounder` with the run's seed, as the wac node holds them at the
 end of a run; then `evaluate()` runs under each option set (the paper's protocol: a seeded
 80/20 split per category). The bags' perception is what they were recorded with, so the
@@ -27,7 +27,7 @@ import sys
 from curiosity_bag.bag_reader import RunBag
 from curiosity_bringup.sweep_table import interval
 from curiosity_common.status import STATUS_OK
-from curiosity_common.topics import GROUND_TRUTH_TOPIC, TREE_TOPIC, TURN_TOPIC
+from curiosity_common.topics import GROUND_TRUTH_TOPIC, TURN_TOPIC
 from grounding.grounder import Grounder, GroundingParameters
 import yaml
 
@@ -72,20 +72,14 @@ def load(bag):
     """Return (a fresh-Grounder factory, arena name, perception label) for one run bag."""
     experiment = yaml.safe_load((bag / 'experiment.yaml').read_text())
     run = RunBag(bag)
-    turns, truths, tree = {}, [], None
-    for topic, _, msg in run.messages({TURN_TOPIC, TREE_TOPIC, GROUND_TRUTH_TOPIC}):
+    turns, truths = {}, []
+    for topic, _, msg in run.messages({TURN_TOPIC, GROUND_TRUTH_TOPIC}):
         if topic == TURN_TOPIC and msg.status == STATUS_OK and len(msg.observed_vector):
             turns.setdefault(int(msg.index), (list(msg.observed_vector), int(msg.frame_index)))
         elif topic == GROUND_TRUTH_TOPIC:
             truths.append((int(msg.frame_index), list(msg.object_names),
                            list(msg.image_area_fractions)))
-        elif topic == TREE_TOPIC and (tree is None or msg.turn_index >= tree[0]):
-            tree = (int(msg.turn_index), [dict(
-                id=int(r.id), parent_id=int(r.parent_id), is_leaf=bool(r.is_leaf),
-                category_id=int(r.category_id), lower_child_id=int(r.lower_child_id),
-                upper_child_id=int(r.upper_child_id),
-                point_turn_indices=[int(v) for v in r.point_turn_indices])
-                for r in msg.regions])
+    tree = run.final_tree()          # the last snapshot with the updates after it
     if tree is None:
         raise ValueError(f'{bag}: no interest-tree snapshot')
 

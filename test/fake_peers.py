@@ -7,7 +7,8 @@ Stand-ins for the curiosity node's peers, for the cross-process tests (test/test
 
 robot: a fake bridge (ExecuteMotion on /cozmo/execute_motion, /cozmo/pose at the centre) and a
 fake perception (Perceive on /perception/perceive) in one process, plus a recorder that writes
-every /curiosity/turn and /curiosity/interest_tree it hears, serialised, one JSON line each.
+every /curiosity/turn, /curiosity/interest_tree and /curiosity/interest_tree_update it hears,
+serialised, one JSON line each.
 The frame returned by the bridge carries the goal's rotation in header.frame_id; perception
 turns it into a vector: a fixed 'cat' prototype near +55 deg, -1s (nothing seen) elsewhere.
 --drop-goal N leaves the Nth goal unanswered (a time-out), --nan N gives the Nth observation a
@@ -24,7 +25,7 @@ import threading
 import time
 
 from curiosity_msgs.action import ExecuteMotion
-from curiosity_msgs.msg import InterestTree, Observation, RobotPose, Turn
+from curiosity_msgs.msg import InterestTree, InterestTreeUpdate, Observation, RobotPose, Turn
 from curiosity_msgs.srv import Perceive
 import rclpy
 from rclpy.action import ActionServer
@@ -37,7 +38,7 @@ from rclpy.task import Future
 TURN_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 TREE_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
-TYPES = {'turn': Turn, 'tree': InterestTree}
+TYPES = {'turn': Turn, 'tree': InterestTree, 'update': InterestTreeUpdate}
 
 
 class FakeRobot(Node):
@@ -59,6 +60,8 @@ class FakeRobot(Node):
                                  TURN_QOS)
         self.create_subscription(InterestTree, '/curiosity/interest_tree',
                                  lambda m: self._record('tree', m), TREE_QOS)
+        self.create_subscription(InterestTreeUpdate, '/curiosity/interest_tree_update',
+                                 lambda m: self._record('update', m), TURN_QOS)
         self.get_logger().info('fake robot up')
 
     def _record(self, kind, message):
@@ -123,6 +126,8 @@ class Player(Node):
         super().__init__('fake_player')
         self.turns = self.create_publisher(Turn, '/curiosity/turn', TURN_QOS)
         self.trees = self.create_publisher(InterestTree, '/curiosity/interest_tree', TREE_QOS)
+        self.updates = self.create_publisher(InterestTreeUpdate, '/curiosity/interest_tree_update',
+                                             TURN_QOS)
         with open(path) as lines:
             self.messages = [json.loads(line) for line in lines if line.strip()]
 
@@ -134,7 +139,7 @@ class Player(Node):
         for message in self.messages:
             kind = message['kind']
             decoded = deserialize_message(base64.b64decode(message['data']), TYPES[kind])
-            (self.turns if kind == 'turn' else self.trees).publish(decoded)
+            {'turn': self.turns, 'tree': self.trees, 'update': self.updates}[kind].publish(decoded)
             time.sleep(0.02)
         self.get_logger().info(f'played {len(self.messages)} messages')
 

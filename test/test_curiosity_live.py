@@ -14,7 +14,7 @@ import time
 
 from conftest import ROOT
 from procs import wait_for_log as _wait_for, stop_processes as _stop
-from curiosity_msgs.msg import InterestTree, Turn
+from curiosity_msgs.msg import InterestTree, InterestTreeUpdate, Turn
 from rclpy.serialization import deserialize_message
 
 PEERS = ROOT / 'test' / 'fake_peers.py'
@@ -22,11 +22,12 @@ TURNS = 10
 
 
 def _recorded(path):
-    out = {'turn': [], 'tree': []}
+    out = {'turn': [], 'tree': [], 'update': []}
+    kinds = {'turn': Turn, 'tree': InterestTree, 'update': InterestTreeUpdate}
     for line in path.read_text().splitlines():
         item = json.loads(line)
-        kind = Turn if item['kind'] == 'turn' else InterestTree
-        out[item['kind']].append(deserialize_message(base64.b64decode(item['data']), kind))
+        out[item['kind']].append(deserialize_message(base64.b64decode(item['data']),
+                                                     kinds[item['kind']]))
     return out
 
 
@@ -103,5 +104,5 @@ def test_live_loop_then_replay(ros_env, tmp_path):
     assert codes == [0] and 'differ' not in text and 'Traceback' not in text, text
     matched = re.findall(r'regions at turn (\d+) match', text)
     assert len(matched) >= 2                               # the initial tree and the last one
-    assert re.search(r'replay shutting down \(replay: 10 turns, (\d+)/\1 snapshots match',
-                     text), text
+    assert re.search(r'replay shutting down \(replay: 10 turns, (\d+)/\1 snapshots and 10/10 '
+                     r'updates match', text), text

@@ -23,6 +23,7 @@ from procs import wait_for_log as _wait_for, stop_processes as _stop
 
 PEERS = ROOT / 'test' / 'fake_peers.py'
 TURN, TREE = '/curiosity/turn', '/curiosity/interest_tree'
+UPDATE = '/curiosity/interest_tree_update'
 
 
 class Graph:
@@ -105,7 +106,10 @@ def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
     with Reader(bag) as reader:
         counts = {c.topic: c.msgcount for c in reader.connections}
     assert counts[TURN] == 300 and counts['/curiosity/frame'] == 300
-    assert counts['/curiosity/observation'] == 300 and counts[TREE] == 301
+    assert counts['/curiosity/observation'] == 300 and counts[UPDATE] == 300
+    # Snapshots: the initial tree, turns 2^k - 1 (9 of them), the last turn, and one for each
+    # subscriber that matched after the start (a handful at most): not one a turn.
+    assert 11 <= counts[TREE] <= 20, counts[TREE]
     turns_in_mcap = 0
     for path in sorted(bag.glob('*.mcap')):
         with open(path, 'rb') as handle:
@@ -115,7 +119,7 @@ def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
     run = RunBag(bag)
     assert run.info['seed'] == '3' and run.info['preset'] == 'experiment2'
     assert run.info['parameters']['turns'] == 300 and run.info['git_revision']
-    assert run.info['bag_format_version'] == 2 and run.info['messages_version'] == '2'
+    assert run.info['bag_format_version'] == 3 and run.info['messages_version'] == '3'
     recorded = run.turns()
     published = _jsonl_turns(record)
     assert [t.index for t in recorded] == list(range(300))
@@ -142,10 +146,21 @@ def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
         graph.stop()
     text = replay_log.read_text()
     assert codes == [0] and 'differ' not in text and 'Traceback' not in text, text
-    assert re.search(r'replay: 300 turns, (\d+)/\1 snapshots match', text), text
+    # Every update matches; a snapshot that comes after the turns past it (the topics have no
+    # order between them) cannot be compared any more, and is counted as not compared.
+    assert re.search(r'replay: 300 turns, (\d+)/\1 snapshots and 300/300 updates match', text), \
+        text
     # The replay's own last tree has the recorded leaves and ids.
     last = run.trees()[-1]
     assert last.turn_index == 299
+    # The tree after every turn comes back from the bag, and equals every recorded snapshot.
+    states = [(turn, [dict(r) for r in regions]) for turn, regions in run.tree_states()]
+    assert [turn for turn, _ in states] == [0] + list(range(300))
+    from curiosity_common.tree_updates import region_dict
+    by_points = {regions[0]['point_count']: regions for _, regions in states}
+    for snapshot in run.trees():
+        regions = [region_dict(r) for r in snapshot.regions]
+        assert by_points[regions[0]['point_count']] == regions, snapshot.turn_index
 
 
 def _run_info(log, bag_root):
@@ -172,7 +187,7 @@ def test_a_recorder_started_long_before_or_after_the_run_records_its_identity(ro
         late, late_log = graph.recorder('late', '-p', 'bag_root:=late', *every)
         for log in (early_log, late_log):          # every turn reached both recorders
             assert _wait_for(log, 'recording run', 20), log.read_text()
-            assert _wait_for(log, '; 15 turns recorded', 20), log.read_text()
+            assert _wait_for(log, ', 15 turns recorded', 20), log.read_text()
     finally:
         codes = graph.stop()
     assert codes == [0] * len(codes)
@@ -244,16 +259,21 @@ def test_a_resumed_run_goes_on_as_the_uninterrupted_run(ros_env, tmp_path):
     for mine, theirs in zip(resumed, uninterrupted[20:]):
         assert (mine.goal.rotation_deg, mine.goal.distance_mm, mine.competence) == (
             theirs.goal.rotation_deg, theirs.goal.distance_mm, theirs.competence)
-    from curiosity_core.replay import region_dict
-    # The peers' record of the uninterrupted run may stop a snapshot short of its end (it is
-    # stopped right after the last turn): compare the latest snapshot both runs hold, keyed by
-    # the number of turns in the tree (the root's point count).
-    whole_trees = {t.regions[0].point_count: t
-                   for t in _jsonl_trees(tmp_path / 'whole-peers.jsonl')}
-    shared = [t for t in run.trees() if t.regions[0].point_count in whole_trees]
-    assert shared and shared[-1].regions[0].point_count >= 29
-    assert [region_dict(r) for r in shared[-1].regions] == \
-        [region_dict(r) for r in whole_trees[shared[-1].regions[0].point_count].regions]
+    # The resumed run's tree equals the uninterrupted run's, rebuilt from what its peers heard
+    # (snapshots and updates), field for field. The peers' record may stop a message short of
+    # the end (they are stopped right after the last turn): compare the latest tree both hold,
+    # keyed by the number of turns in it (the root's point count).
+    from curiosity_common.tree_updates import TreeState
+    heard, whole_trees = TreeState(), {}
+    for kind, message in _jsonl_tree_messages(tmp_path / 'whole-peers.jsonl'):
+        if kind == 'tree' and message.regions[0].point_count >= heard.point_count:
+            heard.apply_snapshot(message.turn_index, message.regions)
+        elif kind == 'update' and heard.ready:
+            heard.apply_update(message.turn_index, message.base_point_count, message.regions)
+        whole_trees[heard.point_count] = [dict(r) for r in heard.regions()]
+    resumed_trees = {regions[0]['point_count']: regions for _, regions in run.tree_states()}
+    shared = max(set(whole_trees) & set(resumed_trees))
+    assert shared >= 29 and resumed_trees[shared] == whole_trees[shared]
     refused = subprocess.run(['ros2', 'run', 'curiosity', 'curiosity', '--ros-args', '-p',
                               'seed:=6', '-p', f'resume_from:={parent}'], env=ros_env,
                              capture_output=True, text=True, timeout=30, cwd=tmp_path)
@@ -261,24 +281,28 @@ def test_a_resumed_run_goes_on_as_the_uninterrupted_run(ros_env, tmp_path):
     assert 'Traceback' not in refused.stderr
 
 
-def _jsonl_trees(path):
-    from curiosity_msgs.msg import InterestTree
+def _jsonl_tree_messages(path):
+    """Return [(kind, message)] of the snapshots and updates a fake peers' record holds."""
+    from curiosity_msgs.msg import InterestTree, InterestTreeUpdate
     from rclpy.serialization import deserialize_message
+    kinds = {'tree': InterestTree, 'update': InterestTreeUpdate}
     lines = [json.loads(line) for line in path.read_text().splitlines()]
-    return [deserialize_message(base64.b64decode(item['data']), InterestTree)
-            for item in lines if item['kind'] == 'tree']
+    return [(item['kind'], deserialize_message(base64.b64decode(item['data']),
+                                               kinds[item['kind']]))
+            for item in lines if item['kind'] in kinds]
 
 
 def play(bag):
     """Publish a bag's turns and trees, raw CDR, in recorded order, as DDS takes them."""
     from curiosity_common.ros.qos import TREE_QOS, TURN_QOS
-    from curiosity_msgs.msg import InterestTree, Turn
+    from curiosity_msgs.msg import InterestTree, InterestTreeUpdate, Turn
     import rclpy
     from rosbags.rosbag2 import Reader
     rclpy.init()
     node = rclpy.create_node('test_bag_player')
     publishers = {TURN: node.create_publisher(Turn, TURN, TURN_QOS),
-                  TREE: node.create_publisher(InterestTree, TREE, TREE_QOS)}
+                  TREE: node.create_publisher(InterestTree, TREE, TREE_QOS),
+                  UPDATE: node.create_publisher(InterestTreeUpdate, UPDATE, TURN_QOS)}
     deadline = time.monotonic() + 20
     while any(p.get_subscription_count() == 0 for p in publishers.values()) \
             and time.monotonic() < deadline:

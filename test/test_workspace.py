@@ -26,7 +26,7 @@ NODES = [
 # turn than 0.
 TALK = {
     'curiosity': r'bridge is up: robot at \(-?\d+ mm, -?\d+ mm\)',
-    'recorder': r'interest tree at turn \d+: \d+ regions, \d+ categories',
+    'recorder': r'turn \d+: \d+ categories; \d+ tree snapshots, \d+ turns recorded',
     'wac': r'categories at turn \d+: \[[\d, ]+\]',
 }
 

@@ -6,10 +6,13 @@ What a run's bag says about its turns, in a form two runs can be compared by: a 
 
 Per turn: the goal and whether it was random, the executed motion and capture pose, the frame
 index, the competence, learning progress, region and category, the leaf count, the status, and
-the length, sum and norm of the predicted and observed vectors; per snapshot, a SHA-256 of its
-regions (ids, bounds, splits, point indices). Stamps and wall times are left out: they change
-from run to run. Read with rosbags alone (the schemas stored in the bag), so the digest of a bag
-does not depend on the project's own readers.
+the length, sum and norm of the predicted and observed vectors; per tree (the first snapshot,
+then the tree after every turn), a SHA-256 of its regions (ids, bounds, splits, point indices).
+A bag of format 2 has a snapshot after every turn; a newer one has snapshots now and then and an
+InterestTreeUpdate after every turn, which this file applies itself (its own few lines, not the
+project's TreeState, so that the digest checks that reader too). Stamps and wall times are left
+out: they change from run to run. Read with rosbags alone (the schemas stored in the bag), so
+the digest of a bag does not depend on the project's own readers.
 
 Integers, ids and the goals (drawn from the seeded generator inside boxes whose bounds are
 midpoints of earlier goals) must be equal; values computed from the embeddings (vectors,
@@ -50,30 +53,66 @@ def _turn(t):
             'region_count': int(t.region_count), 'status': int(t.status)}
 
 
-def _tree(tree):
-    regions = [[int(r.id), int(r.parent_id), int(r.lower_child_id), int(r.upper_child_id),
-                bool(r.is_leaf), int(r.category_id), [float(v) for v in r.lower_bounds],
-                [float(v) for v in r.upper_bounds], int(r.split_axis), float(r.split_value),
-                [int(i) for i in r.point_turn_indices]]
-               for r in tree.regions]
-    text = json.dumps([int(tree.turn_index), regions])
-    return {'turn_index': int(tree.turn_index),
+def _regions_digest(turn_index, regions):
+    rows = [[int(r['id']), int(r['parent_id']), int(r['lower_child_id']),
+             int(r['upper_child_id']), bool(r['is_leaf']), int(r['category_id']),
+             [float(v) for v in r['lower_bounds']], [float(v) for v in r['upper_bounds']],
+             int(r['split_axis']), float(r['split_value']),
+             [int(i) for i in r['point_turn_indices']]]
+            for r in sorted(regions, key=lambda r: int(r['id']))]
+    text = json.dumps([int(turn_index), rows])
+    return {'turn_index': int(turn_index),
             'regions': hashlib.sha256(text.encode()).hexdigest()[:16]}
+
+
+def _record(region):
+    names = ('id', 'parent_id', 'lower_child_id', 'upper_child_id', 'is_leaf', 'category_id',
+             'lower_bounds', 'upper_bounds', 'split_axis', 'split_value', 'point_count',
+             'point_turn_indices')
+    lists = ('lower_bounds', 'upper_bounds', 'point_turn_indices')
+    return {name: list(getattr(region, name)) if name in lists else getattr(region, name)
+            for name in names}
+
+
+def _trees(snapshots, updates):
+    """The first snapshot and the tree after every update (or every snapshot, format 2)."""
+    if not updates:
+        return [_regions_digest(t.turn_index, [_record(r) for r in t.regions])
+                for t in snapshots]
+    first = snapshots[0]
+    tree = {int(r.id): _record(r) for r in first.regions}
+    out = [_regions_digest(first.turn_index, tree.values())]
+    for update in sorted(updates, key=lambda u: int(u.turn_index)):
+        root = tree.get(0)
+        if int(update.base_point_count) < (root['point_count'] if root else 0):
+            continue                    # the first snapshot already holds it (a resumed run)
+        for region in update.regions:
+            record = _record(region)
+            old = tree.get(int(region.id))
+            if old is not None:
+                record['point_turn_indices'] = old['point_turn_indices'] + \
+                    record['point_turn_indices']
+            tree[int(region.id)] = record
+        out.append(_regions_digest(update.turn_index, tree.values()))
+    return out
 
 
 def turn_digest(bag):
     """Return {'turns': [...], 'trees': [...]} of a run's bag folder."""
-    turns, trees = {}, []
+    turns, snapshots, updates = {}, [], []
     with AnyReader([pathlib.Path(bag)]) as reader:
         wanted = [c for c in reader.connections
-                  if c.topic in ('/curiosity/turn', '/curiosity/interest_tree')]
+                  if c.topic in ('/curiosity/turn', '/curiosity/interest_tree',
+                                 '/curiosity/interest_tree_update')]
         for connection, _, data in reader.messages(connections=wanted):
             message = reader.deserialize(data, connection.msgtype)
             if connection.topic == '/curiosity/turn':
                 turns.setdefault(int(message.index), _turn(message))
+            elif connection.topic == '/curiosity/interest_tree':
+                snapshots.append(message)
             else:
-                trees.append(_tree(message))
-    return {'turns': [turns[i] for i in sorted(turns)], 'trees': trees}
+                updates.append(message)
+    return {'turns': [turns[i] for i in sorted(turns)], 'trees': _trees(snapshots, updates)}
 
 
 def _same(key, want, got):

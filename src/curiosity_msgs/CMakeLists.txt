@@ -15,6 +15,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Turn.msg"
   "msg/Region.msg"
   "msg/InterestTree.msg"
+  "msg/InterestTreeUpdate.msg"
   "msg/RunInfo.msg"
   "msg/CategoryPrediction.msg"
   "msg/Arena.msg"

@@ -1,7 +1,7 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""The agent's state as curiosity_msgs messages: the interest-tree snapshot and the Turn."""
+"""The agent's state as curiosity_msgs messages: the tree snapshot and update, the Turn."""
 
-from curiosity_msgs.msg import InterestTree, MotorCommand, Region, Turn
+from curiosity_msgs.msg import InterestTree, InterestTreeUpdate, MotorCommand, Region, Turn
 
 
 def tree_message(config, agent, turn_index, stamp):
@@ -13,6 +13,14 @@ def tree_message(config, agent, turn_index, stamp):
                         regions=[Region(**r) for r in agent.regions()])
     tree.header.stamp = stamp
     return tree
+
+
+def tree_update_message(agent, mark, turn_index, stamp):
+    """Return the InterestTreeUpdate of what agent's tree changed since tree_mark() gave mark."""
+    update = InterestTreeUpdate(turn_index=turn_index, base_point_count=mark[1],
+                                regions=[Region(**r) for r in agent.regions_since(mark)])
+    update.header.stamp = stamp
+    return update
 
 
 def turn_message(record, stamp):

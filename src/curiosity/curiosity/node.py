@@ -4,7 +4,8 @@ The `curiosity` node: the IAC loop over ROS 2, driving the robot.
 
 Each turn (curiosity_core.turn_loop) the agent samples a goal and predicts; the node sends it to
 the bridge's ExecuteMotion action, asks perception's Perceive service for the observation of the
-returned frame, lets the agent learn, and publishes the Turn and the tree snapshot. It also
+returned frame, lets the agent learn, and publishes the Turn and what the turn changed in the
+interest tree (a full snapshot now and then: curiosity_common.tree_updates). It also
 publishes the turn's observation (frame not attached) and captured frame, both stamped with the
 turn's stamp, for the recorder. The model lives here, so a bridge or perception crash loses
 nothing learned so far.
@@ -23,7 +24,7 @@ import json
 import threading
 import time
 
-from curiosity.messages import tree_message, turn_message
+from curiosity.messages import tree_message, tree_update_message, turn_message
 from curiosity.parameters import agent_config, agent_specs, declare
 from curiosity_common.ros.action_client import ActionClient
 from curiosity_common.ros.node_main import run_node
@@ -33,14 +34,17 @@ from curiosity_common.ros.qos import (RUN_INFO_QOS, TREE_PUBLISHER_QOS, TURN_DAT
 from curiosity_common.run_id import check_run_id, make_run_id
 from curiosity_common.topics import (CAMERA_FRAME_ID, EXECUTE_MOTION_ACTION, FRAME_TOPIC,
                                      OBSERVATION_TOPIC, PERCEIVE_SERVICE, POSE_TOPIC,
-                                     RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC)
+                                     RUN_INFO_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC)
+from curiosity_common.tree_updates import is_snapshot_turn
 from curiosity_core.agent import CuriosityAgent, warm_up
 from curiosity_core.turn_loop import NoAnswer, NoResult, NotAccepted, TurnFailed, TurnLoop
 from curiosity_msgs.action import ExecuteMotion
-from curiosity_msgs.msg import InterestTree, MotorCommand, Observation, RobotPose, RunInfo, Turn
+from curiosity_msgs.msg import (InterestTree, InterestTreeUpdate, MotorCommand, Observation,
+                                RobotPose, RunInfo, Turn)
 from curiosity_msgs.srv import Perceive
 import rclpy
 from rclpy.duration import Duration
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.node import Node
 from sensor_msgs.msg import Image
 
@@ -101,12 +105,18 @@ class CuriosityNode(Node):
         self.run_info = self._run_info(p, parent_id)
         self.create_publisher(RunInfo, RUN_INFO_TOPIC, RUN_INFO_QOS).publish(self.run_info)
         self._turn_publisher = self.create_publisher(Turn, TURN_TOPIC, TURN_PUBLISHER_QOS)
-        self._tree_publisher = self.create_publisher(InterestTree, TREE_TOPIC,
-                                                     TREE_PUBLISHER_QOS)
+        # A full snapshot only now and then (curiosity_common.tree_updates): at turns 2^k - 1,
+        # the last turn, and for a subscriber that matches late; every turn an update.
+        self._snapshot_wanted = threading.Event()
+        self._tree_publisher = self.create_publisher(
+            InterestTree, TREE_TOPIC, TREE_PUBLISHER_QOS, event_callbacks=PublisherEventCallbacks(
+                matched=self._on_tree_matched))
+        self._update_publisher = self.create_publisher(InterestTreeUpdate, TREE_UPDATE_TOPIC,
+                                                       TREE_PUBLISHER_QOS)
         self._observation_publisher = self.create_publisher(Observation, OBSERVATION_TOPIC,
                                                             TURN_DATA_QOS)
         self._frame_publisher = self.create_publisher(Image, FRAME_TOPIC, TURN_DATA_QOS)
-        self._tree_publisher.publish(self._tree(max(0, self.agent.turns - 1)))
+        self._publish_snapshot(max(0, self.agent.turns - 1))
         if resumed:
             self.get_logger().info(resumed)
         self._motion = ActionClient(self, ExecuteMotion, EXECUTE_MOTION_ACTION)
@@ -128,9 +138,15 @@ class CuriosityNode(Node):
         info.header.stamp = self.get_clock().now().to_msg()
         return info
 
-    def _tree(self, turn_index):
-        return tree_message(self.config, self.agent, turn_index,
-                            self.get_clock().now().to_msg())
+    def _publish_snapshot(self, turn_index):
+        self._tree_publisher.publish(tree_message(self.config, self.agent, turn_index,
+                                                  self.get_clock().now().to_msg()))
+        self._tree_mark = self.agent.tree_mark()
+        self._snapshot_mark = self._tree_mark
+
+    def _on_tree_matched(self, info):
+        if info.current_count_change > 0:
+            self._snapshot_wanted.set()   # the loop thread publishes it after its next turn
 
     def _on_pose(self, pose):
         if not self._seen_bridge:
@@ -173,8 +189,10 @@ class CuriosityNode(Node):
         self._thread.join(timeout=5.0)
         if executor is None:
             return
+        if not self._thread.is_alive() and self._tree_mark != self._snapshot_mark:
+            self._publish_snapshot(max(0, self.agent.turns - 1))   # the tree as the run ends
         deadline = time.monotonic() + ACK_TIMEOUT_S
-        for publisher in (self._turn_publisher, self._tree_publisher,
+        for publisher in (self._turn_publisher, self._update_publisher, self._tree_publisher,
                           self._observation_publisher, self._frame_publisher):
             left = deadline - time.monotonic()
             if left <= 0 or not publisher.wait_for_all_acked(Duration(seconds=left)):
@@ -235,7 +253,7 @@ class CuriosityNode(Node):
             while not self._stop.is_set() and (self.turns == 0 or done < self.turns):
                 record = self.loop.turn()
                 if record is not None:
-                    self._publish(record)
+                    self._publish(record, last=done + 1 == self.turns)
                 done += 1
             if not self._stop.is_set():
                 self.get_logger().info(
@@ -276,7 +294,7 @@ class CuriosityNode(Node):
                              f'perception failed: {response.message}')
         return response.observation
 
-    def _publish(self, record):
+    def _publish(self, record, last=False):
         if record.status != Turn.STATUS_OK:
             self.get_logger().warning(f'turn {record.index} failed: {record.status_message} '
                                       f'({self.loop.failed} failed so far)')
@@ -293,7 +311,12 @@ class CuriosityNode(Node):
             observation.frame_index = observation.frame_index or record.motion.frame_index
             self._observation_publisher.publish(observation)
         self._turn_publisher.publish(turn)
-        self._tree_publisher.publish(self._tree(record.index))
+        mark, self._tree_mark = self._tree_mark, self.agent.tree_mark()
+        self._update_publisher.publish(tree_update_message(self.agent, mark, record.index,
+                                                           turn.header.stamp))
+        if last or is_snapshot_turn(record.index) or self._snapshot_wanted.is_set():
+            self._snapshot_wanted.clear()
+            self._publish_snapshot(record.index)
 
 
 def main(args=None):

@@ -3,9 +3,10 @@
 The `replay` node: rebuilds the agent from a run's recorded turns and checks its regions.
 
 It learns from the turns on `turn_topic` (e.g. a played bag's /curiosity/turn), compares its
-regions with every recorded snapshot on `tree_topic` (curiosity_core.replay), logs each verdict
-and publishes its own tree on /curiosity/replay/interest_tree. Give it the recorded run's preset
-and seed (the bag's metadata names both).
+regions with every recorded snapshot on `tree_topic` and every recorded update on
+`tree_update_topic` (curiosity_core.replay), logs each snapshot's verdict and any update that
+differs, and publishes its own tree on /curiosity/replay/interest_tree after each snapshot
+check. Give it the recorded run's preset and seed (the bag's metadata names both).
 """
 
 
@@ -13,10 +14,11 @@ from curiosity.messages import tree_message
 from curiosity.parameters import agent_config, agent_specs, declare
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.qos import TREE_QOS, TURN_QOS
-from curiosity_common.topics import REPLAY_TREE_TOPIC, TREE_TOPIC, TURN_TOPIC
+from curiosity_common.topics import REPLAY_TREE_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC
+from curiosity_common.tree_updates import region_dict
 from curiosity_core.agent import warm_up
-from curiosity_core.replay import region_dict, ReplayChecker
-from curiosity_msgs.msg import InterestTree, Turn
+from curiosity_core.replay import ReplayChecker
+from curiosity_msgs.msg import InterestTree, InterestTreeUpdate, Turn
 from rclpy.node import Node
 
 
@@ -28,6 +30,8 @@ class ReplayNode(Node):
         p = declare(self, agent_specs() + [
             ('turn_topic', TURN_TOPIC, 'topic of the recorded turns', {}),
             ('tree_topic', TREE_TOPIC, 'topic of the recorded interest-tree snapshots', {}),
+            ('tree_update_topic', TREE_UPDATE_TOPIC,
+             "topic of the recorded interest-tree updates (each turn's changes)", {}),
         ])
         self.preset, self.seed = p['preset'], p['seed']
         self.config = agent_config(p)
@@ -38,9 +42,12 @@ class ReplayNode(Node):
                                                TURN_QOS)
         self._trees = self.create_subscription(InterestTree, p['tree_topic'],
                                                self._on_recorded_tree, TREE_QOS)
+        self._updates = self.create_subscription(
+            InterestTreeUpdate, p['tree_update_topic'], self._on_recorded_update, TURN_QOS)
         self.get_logger().info(
             f"replay up, preset '{self.preset}', seed {self.seed}: rebuilding from "
-            f"{p['turn_topic']}, checking against {p['tree_topic']}")
+            f"{p['turn_topic']}, checking against {p['tree_topic']} and "
+            f"{p['tree_update_topic']}")
 
     def _on_recorded_turn(self, turn):
         checks = self.checker.on_turn(turn.index, turn.status == Turn.STATUS_OK,
@@ -65,25 +72,34 @@ class ReplayNode(Node):
         self._report(self.checker.on_snapshot(tree.turn_index,
                                               [region_dict(r) for r in tree.regions]))
 
+    def _on_recorded_update(self, update):
+        self._report(self.checker.on_update(update.turn_index, update.base_point_count,
+                                            [region_dict(r) for r in update.regions]))
+
     def _report(self, checks):
         for check in checks:
+            if check.matches and check.update:
+                continue
             if check.matches:
                 self.get_logger().info(f'replay: regions at turn {check.turn_index} match '
                                        f'({check.regions} regions)')
             else:
                 self.get_logger().warning(
-                    f'replay: regions at turn {check.turn_index} differ: '
-                    + '; '.join(check.problems[:3]))
-        if checks:
+                    f"replay: {'the update of' if check.update else 'regions at'} turn "
+                    f'{check.turn_index} differ: ' + '; '.join(check.problems[:3]))
+        snapshots = [check for check in checks if not check.update]
+        if snapshots:
             self._tree_publisher.publish(tree_message(
-                self.config, self.checker.agent, checks[-1].turn_index,
+                self.config, self.checker.agent, snapshots[-1].turn_index,
                 self.get_clock().now().to_msg()))
 
     def finish(self):
         """Return a one-line account of the replay, for the shutdown line."""
-        matched = sum(check.matches for check in self.checker.checks)
-        return (f'replay: {len(self.checker.processed)} turns, {matched}/'
-                f'{len(self.checker.checks)} snapshots match, '
+        snapshots = [c for c in self.checker.checks if not c.update]
+        updates = [c for c in self.checker.checks if c.update]
+        return (f'replay: {len(self.checker.processed)} turns, '
+                f'{sum(c.matches for c in snapshots)}/{len(snapshots)} snapshots and '
+                f'{sum(c.matches for c in updates)}/{len(updates)} updates match, '
                 f'{len(self.checker.pending)} not compared')
 
 

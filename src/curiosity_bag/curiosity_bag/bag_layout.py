@@ -9,7 +9,10 @@ durability and a deep queue):
 
     /curiosity/run_info        curiosity_msgs/msg/RunInfo       the run's identity, once
     /curiosity/turn            curiosity_msgs/msg/Turn          every turn, failed ones too
-    /curiosity/interest_tree   curiosity_msgs/msg/InterestTree  every snapshot
+    /curiosity/interest_tree   curiosity_msgs/msg/InterestTree  every full snapshot (turns 2^k - 1,
+                                                                the last, and on a late match)
+    /curiosity/interest_tree_update
+                               curiosity_msgs/msg/InterestTreeUpdate  what each turn changed
     /curiosity/observation     curiosity_msgs/msg/Observation   each turn's (frame not attached)
     /curiosity/frame           sensor_msgs/msg/Image            the frame captured at each turn
     /cozmo/ground_truth        curiosity_msgs/msg/GroundTruth   every one the bridge publishes
@@ -17,15 +20,17 @@ durability and a deep queue):
     /grounding/lexicon         std_msgs/msg/String              JSON, latched
     /grounding/evaluation      std_msgs/msg/String              JSON, latched
 
-Observation and frame carry header.stamp = the stamp of their Turn (and Turn.frame_index pairs a
-turn with its GroundTruth).
+Observation, frame and tree update carry header.stamp = the stamp of their Turn (and
+Turn.frame_index pairs a turn with its GroundTruth). The tree at any turn is the latest snapshot
+with the updates after it applied (curiosity_common.tree_updates; RunBag.tree_states()). A bag
+of format 2 has a snapshot after every turn and no updates; it reads the same way.
 """
 
 import os
 
 from curiosity_common.topics import (ARENA_TOPIC, EVALUATION_TOPIC, FRAME_TOPIC,
                                      GROUND_TRUTH_TOPIC, LEXICON_TOPIC, OBSERVATION_TOPIC,
-                                     RUN_INFO_TOPIC, TREE_TOPIC, TURN_TOPIC)
+                                     RUN_INFO_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC)
 from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness, QosReliability,
                                 QosTime)
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
@@ -46,6 +51,7 @@ TOPICS = {
     RUN_INFO_TOPIC: ('curiosity_msgs/msg/RunInfo', (1, True)),
     TURN_TOPIC: ('curiosity_msgs/msg/Turn', (1000, True)),
     TREE_TOPIC: ('curiosity_msgs/msg/InterestTree', (1000, True)),
+    TREE_UPDATE_TOPIC: ('curiosity_msgs/msg/InterestTreeUpdate', (1000, True)),
     OBSERVATION_TOPIC: ('curiosity_msgs/msg/Observation', (100, True)),
     FRAME_TOPIC: ('sensor_msgs/msg/Image', (100, True)),
     GROUND_TRUTH_TOPIC: ('curiosity_msgs/msg/GroundTruth', (50, False)),

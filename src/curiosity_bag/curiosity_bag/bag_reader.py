@@ -4,6 +4,7 @@ Read a run's bag back (rosbags, no rclpy): its run info, turns and tree snapshot
 
     run = RunBag('bags/20261214T041500Z_experiment2_s0')
     run.info['seed'], run.turns(), run.trees()
+    for turn_index, regions in run.tree_states(): ...   # the tree after every turn
     run.arena['layout'], run.arena['object_in_view_share']   # None for a bag without the arena
     lineage('bags/<child>')      # [root run, ..., child]: a resumed run's ancestors first
 
@@ -18,10 +19,12 @@ from rosbags.rosbag2 import Reader, ReaderError
 from rosbags.typesys import get_typestore, Stores
 import yaml
 
-from curiosity_bag.bag_layout import ARENA_TOPIC, TREE_TOPIC, TURN_TOPIC, typestore_from_bag
+from curiosity_bag.bag_layout import (ARENA_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC,
+                                      typestore_from_bag)
 from curiosity_bag.errors import BagError
 from curiosity_bag.recovery import storage_problem
 from curiosity_bag.run_metadata import decode_run_info
+from curiosity_common.tree_updates import tree_states
 
 
 def _reindex_hint(bag_dir):
@@ -103,6 +106,29 @@ class RunBag:
     def trees(self):
         """Return the recorded InterestTree snapshots, in the order they were recorded."""
         return [tree for _, _, tree in self.messages({TREE_TOPIC})]
+
+    def tree_states(self, problems=None):
+        """
+        Yield (turn index, region dicts) of the tree after every turn the bag holds a tree of.
+
+        The first snapshot, then each update (or, in a bag of format 2, each snapshot) applied
+        in turn order (curiosity_common.tree_updates.tree_states): the regions equal the
+        snapshot the node would have published then. The list is the reader's own state: copy
+        what you keep past the next step. An update that does not follow on (a message lost to
+        a crash or left out by reindex) is named in ``problems`` (a list) and the next
+        snapshot resynchronises.
+        """
+        snapshots, updates = [], []
+        for topic, _, message in self.messages({TREE_TOPIC, TREE_UPDATE_TOPIC}):
+            (snapshots if topic == TREE_TOPIC else updates).append(message)
+        yield from tree_states(snapshots, updates, problems)
+
+    def final_tree(self, problems=None):
+        """Return (turn index, region dicts) of the tree after the last turn, or None."""
+        final = None
+        for final in self.tree_states(problems):
+            pass
+        return final
 
     @property
     def arena(self):

@@ -33,9 +33,11 @@ from curiosity_bag.run_metadata import (arena_custom_data, encode_run_info, git_
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.run_id import check_run_id, make_run_id
-from curiosity_common.topics import (ARENA_TOPIC, GROUND_TRUTH_TOPIC, RUN_INFO_TOPIC, TREE_TOPIC,
-                                     TURN_TOPIC)
-from curiosity_msgs.msg import Arena, GroundTruth, InterestTree, Observation, RunInfo, Turn
+from curiosity_common.topics import (ARENA_TOPIC, FRAME_TOPIC, GROUND_TRUTH_TOPIC,
+                                     OBSERVATION_TOPIC, RUN_INFO_TOPIC, TREE_TOPIC,
+                                     TREE_UPDATE_TOPIC, TURN_TOPIC)
+from curiosity_msgs.msg import (Arena, GroundTruth, InterestTree, InterestTreeUpdate, Observation,
+                                RunInfo, Turn)
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -45,12 +47,16 @@ from std_msgs.msg import String
 
 MESSAGE_CLASSES = {'curiosity_msgs/msg/Turn': Turn,
                    'curiosity_msgs/msg/InterestTree': InterestTree,
+                   'curiosity_msgs/msg/InterestTreeUpdate': InterestTreeUpdate,
                    'curiosity_msgs/msg/Observation': Observation,
                    'curiosity_msgs/msg/GroundTruth': GroundTruth,
                    'curiosity_msgs/msg/RunInfo': RunInfo, 'curiosity_msgs/msg/Arena': Arena,
                    'sensor_msgs/msg/Image': Image,
                    'std_msgs/msg/String': String}
 
+
+# A turn's own messages besides its Turn (stamped like it): they stay in its file at a split.
+TURN_DATA_TOPICS = (FRAME_TOPIC, OBSERVATION_TOPIC, TREE_UPDATE_TOPIC)
 
 # At a stop request, the recorder goes on writing what arrives until no run data (anything but
 # the bridge's ground-truth stream) came for DRAIN_QUIET_S, at most DRAIN_TIMEOUT_S.
@@ -127,7 +133,6 @@ class RecorderNode(Node):
         self.arena = None                # the bridge's Arena, once it came
         self._held = []                  # (topic, stamp ns, data) before the bag is open
         self._last_log = None
-        self._latest_tree = None         # the latest snapshot, serialized
         self._subscriptions = [
             self.create_subscription(MESSAGE_CLASSES[msgtype], topic,
                                      lambda data, t=topic: self._on_message(t, data),
@@ -154,6 +159,7 @@ class RecorderNode(Node):
         try:
             self.writer = BagWriter(root / candidate, candidate, bag_topics(),
                                     curiosity_typestore(), custom_data,
+                                    turn_data_topics=TURN_DATA_TOPICS,
                                     split_turns=self.p['split_turns'],
                                     split_bytes=self.p['split_bytes'])
         except (OSError, LookupError, ValueError) as error:
@@ -189,8 +195,8 @@ class RecorderNode(Node):
             self.turns += 1
         elif topic == TREE_TOPIC:
             self.snapshots += 1
-        if topic in (TURN_TOPIC, TREE_TOPIC):
-            self._log_progress(topic, data)
+        if topic == TURN_TOPIC:
+            self._log_progress(data)
         elif topic == RUN_INFO_TOPIC:
             self._on_run_info(deserialize_message(data, RunInfo))
         elif topic == ARENA_TOPIC:
@@ -227,18 +233,14 @@ class RecorderNode(Node):
             # Written into metadata.yaml at the next split or at the close.
             self.writer.custom_data.update(arena_custom_data(arena))
 
-    def _log_progress(self, topic, data):
-        if topic == TREE_TOPIC:
-            self._latest_tree = data        # decoded only when a line is due: trees grow
+    def _log_progress(self, data):
         now = time.monotonic()
-        if self._latest_tree is None or (self._last_log is not None
-                                         and now - self._last_log < self.p['log_every_s']):
+        if self._last_log is not None and now - self._last_log < self.p['log_every_s']:
             return
         self._last_log = now
-        tree = deserialize_message(self._latest_tree, InterestTree)
-        leaves = sum(1 for region in tree.regions if region.is_leaf)
-        self.get_logger().info(f'interest tree at turn {tree.turn_index}: {len(tree.regions)} '
-                               f'regions, {leaves} categories; {self.turns} turns recorded')
+        turn = deserialize_message(data, Turn)
+        self.get_logger().info(f'turn {turn.index}: {turn.region_count} categories; '
+                               f'{self.snapshots} tree snapshots, {self.turns} turns recorded')
 
     def drain(self, executor):
         """

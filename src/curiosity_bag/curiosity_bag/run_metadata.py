@@ -26,7 +26,9 @@ The arena keys are optional in format 2 (a bag recorded before them, or without 
 them as ''): they add to the format, they change nothing a reader relied on.
 
 Versions: 1 had no messages_version and no /curiosity/run_info topic (the recorder asked the
-curiosity node's parameter service for the run's description); 2 adds both. A reader takes
+curiosity node's parameter service for the run's description); 2 adds both; 3 records the
+interest tree as full snapshots now and then plus an InterestTreeUpdate after every turn
+(/curiosity/interest_tree_update) instead of a snapshot after every turn. A reader takes
 every version up to FORMAT_VERSION (an older one is read as if upgraded: decode_run_info fills
 what it lacks) and refuses a newer one with a message; `ros2 run curiosity_bag upgrade BAG`
 rewrites an older bag's metadata.yaml to the current version.
@@ -39,7 +41,7 @@ import re
 import subprocess
 
 FORMAT_NAME = 'curiosity-cozmo-run'
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
 FORMAT = f'{FORMAT_NAME}/{FORMAT_VERSION}'
 FORMAT_KEY = 'bag_format'
 KEYS = ('run_id', 'started', 'preset', 'seed', 'turns_requested', 'parameters', 'recorder',

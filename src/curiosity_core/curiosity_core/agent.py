@@ -180,6 +180,14 @@ class CuriosityAgent:
         """Return the interest tree as Region.msg-shaped dicts."""
         return self.tree.regions()
 
+    def tree_mark(self):
+        """Return (node count, point count): where the next regions_since starts."""
+        return len(self.tree.nodes), len(self.tree)
+
+    def regions_since(self, mark):
+        """Return the regions changed since tree_mark() gave mark (InterestTreeUpdate's)."""
+        return self.tree.regions_since(*mark)
+
 
 def warm_up():
     """

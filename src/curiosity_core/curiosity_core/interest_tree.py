@@ -171,28 +171,46 @@ class InterestTree:
 
     def regions(self):
         """Return every node as a dict with Region.msg's fields, by id (root first)."""
+        return [self._record(node, self.points_of(node)) for node in self.nodes]
+
+    def regions_since(self, node_count, point_count):
+        """
+        Return the nodes changed since the tree had node_count nodes and point_count points.
+
+        That is every node on the path of a point added since (its count and progress
+        changed) and every node created since, by id; point_turn_indices lists only the points
+        added to a node since (all of them for a new node): an InterestTreeUpdate's regions.
+        Costs O(points added x depth), not O(tree).
+        """
+        added = {}                    # node id -> point indices added under it since
+        for index in range(point_count, len(self)):
+            node = self.leaf_of(self.motor.values[index])
+            while node is not None:
+                added.setdefault(node.id, []).append(index)
+                node = node.parent
+        for node in self.nodes[node_count:]:
+            added[node.id] = self.points_of(node)
+        return [self._record(self.nodes[i], added[i]) for i in sorted(added)]
+
+    def _record(self, node, points):
         turns = self.turn_indices.values
-        out = []
-        for node in self.nodes:
-            points = self.points_of(node)
-            out.append({
-                'id': node.id,
-                'parent_id': -1 if node.parent is None else node.parent.id,
-                'lower_child_id': -1 if node.is_leaf else node.lower.id,
-                'upper_child_id': -1 if node.is_leaf else node.upper.id,
-                'depth': node.depth,
-                'is_leaf': node.is_leaf,
-                'category_id': node.category_id,
-                'lower_bounds': node.low.tolist(),
-                'upper_bounds': node.high.tolist(),
-                'split_axis': -1 if node.is_leaf else node.axis,
-                'split_value': 0.0 if node.is_leaf else float(node.split_value),
-                'point_count': node.count,
-                'point_turn_indices': [int(turns[i]) for i in points],
-                'learning_progress': float(node.progress),
-                'max_leaf_progress': float(node.max_leaf_progress),
-            })
-        return out
+        return {
+            'id': node.id,
+            'parent_id': -1 if node.parent is None else node.parent.id,
+            'lower_child_id': -1 if node.is_leaf else node.lower.id,
+            'upper_child_id': -1 if node.is_leaf else node.upper.id,
+            'depth': node.depth,
+            'is_leaf': node.is_leaf,
+            'category_id': node.category_id,
+            'lower_bounds': node.low.tolist(),
+            'upper_bounds': node.high.tolist(),
+            'split_axis': -1 if node.is_leaf else node.axis,
+            'split_value': 0.0 if node.is_leaf else float(node.split_value),
+            'point_count': node.count,
+            'point_turn_indices': [int(turns[i]) for i in points],
+            'learning_progress': float(node.progress),
+            'max_leaf_progress': float(node.max_leaf_progress),
+        }
 
 
 # Region fields compared exactly by diff_regions; the floats below within a tolerance.

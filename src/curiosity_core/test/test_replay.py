@@ -89,3 +89,62 @@ def test_a_refused_corrupt_copy_does_not_shadow_the_real_turn():
     checker = _play(config, played)
     assert [i for i, _ in checker.refused] == [index]
     assert len(checker.checks) == 41 and all(check.matches for check in checker.checks)
+
+
+def _recording_with_updates(turns=120, fail_every=9):
+    """Return (config, turn messages, update messages) of a run that publishes updates."""
+    config = preset_config('experiment2')
+    agent = CuriosityAgent(config, 5)
+    rng = np.random.default_rng(0)
+    prototype = rng.normal(size=8)
+    turns_out, updates = [], []
+    for t in range(turns):
+        mark = agent.tree_mark()
+        proposal = agent.propose()
+        if t % fail_every == fail_every - 1:
+            turns_out.append(('turn', t, False, proposal.goal, [], [], 0.0))
+        else:
+            seen = abs(proposal.goal[0] - 55) < 40
+            observed = (prototype + rng.normal(0, .1, 8) if seen else -np.ones(8))
+            outcome = agent.observe(proposal, observed.astype(np.float32))
+            turns_out.append(('turn', t, True, proposal.goal, outcome.prediction,
+                              observed.astype(np.float32), outcome.competence))
+        updates.append(('update', t, mark[1], agent.regions_since(mark)))
+    return config, turns_out, updates
+
+
+def test_replay_checks_every_update_whatever_the_order():
+    config, turns, updates = _recording_with_updates()
+    rng = np.random.default_rng(1)
+    for order in ('updates last', 'updates first', 'interleaved at random'):
+        if order == 'updates last':
+            messages = turns + updates
+        elif order == 'updates first':
+            messages = updates + turns
+        else:           # each topic in its order, no order between the two (as DDS gives)
+            streams, messages = [list(turns), list(updates)], []
+            while any(streams):
+                stream = streams[int(rng.integers(2))] if all(streams) else max(streams)
+                messages.append(stream.pop(0))
+        checker = ReplayChecker(config, 5)
+        for message in messages:
+            if message[0] == 'turn':
+                checker.on_turn(*message[1:])
+            else:
+                checker.on_update(*message[1:])
+        assert len(checker.checks) == 120 and checker.pending == [], order
+        assert all(check.matches and check.update for check in checker.checks), order
+
+
+def test_replay_reports_an_update_that_differs():
+    config, turns, updates = _recording_with_updates(turns=40)
+    _, t, base, regions = updates[30]
+    tampered = [dict(r) for r in regions]
+    tampered[-1]['learning_progress'] += 0.5
+    updates[30] = ('update', t, base, tampered)
+    checker = ReplayChecker(config, 5)
+    for message in turns + updates:
+        (checker.on_turn if message[0] == 'turn' else checker.on_update)(*message[1:])
+    wrong = [check for check in checker.checks if not check.matches]
+    assert [check.turn_index for check in wrong] == [30]
+    assert 'learning_progress' in wrong[0].problems[0]

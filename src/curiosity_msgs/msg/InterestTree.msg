@@ -1,4 +1,6 @@
-# A snapshot of the whole interest tree after a turn, published on /curiosity/interest_tree.
+# A snapshot of the whole interest tree after a turn, published on /curiosity/interest_tree at turns
+# 0, 1, 3, 7, ... (2^k - 1), at the last turn of a run and when a subscriber matches; every turn's
+# change is an InterestTreeUpdate on /curiosity/interest_tree_update.
 
 std_msgs/Header header              # stamp of the snapshot
 uint32 turn_index                   # the last turn included in the tree

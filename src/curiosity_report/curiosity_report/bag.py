@@ -21,15 +21,16 @@ import pathlib
 from curiosity_bag.bag_reader import RunBag
 from curiosity_bag.errors import BagError
 from curiosity_common.topics import (EVALUATION_TOPIC, FRAME_TOPIC, GROUND_TRUTH_TOPIC,
-                                     LEXICON_TOPIC, TREE_TOPIC, TURN_TOPIC)
+                                     LEXICON_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC)
+from curiosity_common.tree_updates import tree_states
 import cv2
 import numpy as np
 import yaml
 
 
 SIDE_FILES = ('run.yaml', 'experiment.yaml')
-READ_TOPICS = (TURN_TOPIC, TREE_TOPIC, GROUND_TRUTH_TOPIC, EVALUATION_TOPIC, LEXICON_TOPIC,
-               FRAME_TOPIC)
+READ_TOPICS = (TURN_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, GROUND_TRUTH_TOPIC, EVALUATION_TOPIC,
+               LEXICON_TOPIC, FRAME_TOPIC)
 THUMBNAIL_WIDTH = 160           # px at most: a 320 x 240 frame is kept at half size
 CHANNELS = {'rgb8': (3, False), 'bgr8': (3, True), 'rgba8': (4, False), 'bgra8': (4, True),
             'mono8': (1, False)}
@@ -130,22 +131,24 @@ def _truth(msg, log_time_ns):
         log_time_s=log_time_ns * 1e-9)
 
 
-def _tree(msg):
-    regions = []
-    for r in msg.regions:
-        regions.append(dict(
-            id=int(r.id), parent_id=int(r.parent_id), depth=int(r.depth),
-            is_leaf=bool(r.is_leaf), category_id=int(r.category_id),
-            lower_bounds=[float(v) for v in r.lower_bounds],
-            upper_bounds=[float(v) for v in r.upper_bounds],
-            split_axis=int(r.split_axis), split_value=float(r.split_value),
-            point_count=int(r.point_count),
-            point_turn_indices=[int(v) for v in r.point_turn_indices],
-            learning_progress=float(r.learning_progress),
-            max_leaf_progress=float(r.max_leaf_progress)))
-    return dict(turn_index=int(msg.turn_index), split_rule=str(msg.split_rule),
-                max_points_per_region=int(msg.max_points_per_region),
-                axis_names=list(msg.axis_names), regions=regions)
+def _tree(snapshots, updates, problems):
+    # The tree after the last turn (the snapshots and the updates after them), with the
+    # settings of the latest snapshot.
+    faults = []
+    final = None
+    for final in tree_states(snapshots, updates, faults):
+        pass
+    if faults:
+        problems.append(f'{len(faults)} interest-tree updates do not follow on ({faults[0]}); '
+                        'the next snapshot was taken instead')
+    keys = ('id', 'parent_id', 'depth', 'is_leaf', 'category_id', 'lower_bounds',
+            'upper_bounds', 'split_axis', 'split_value', 'point_count', 'point_turn_indices',
+            'learning_progress', 'max_leaf_progress')
+    settings = max(snapshots, key=lambda t: int(t.turn_index))
+    return dict(turn_index=int(final[0]), split_rule=str(settings.split_rule),
+                max_points_per_region=int(settings.max_points_per_region),
+                axis_names=list(settings.axis_names),
+                regions=[{key: region[key] for key in keys} for region in final[1]])
 
 
 def _topic_counts(folder):
@@ -233,7 +236,7 @@ def read_run(path):
     bag = RunBag(path)
     run = Run(path=bag.path, topics=_topic_counts(bag.path),
               metadata=_side_metadata(bag.path, bag.info))
-    last_tree = None
+    snapshots, updates = [], []
     turn_stamps, frames, bad_frames = {}, {}, []
     for topic, log_time, msg in bag.messages(READ_TOPICS):
         if topic == TURN_TOPIC:
@@ -246,16 +249,17 @@ def read_run(path):
                 bad_frames.append(str(error))
         elif topic == TREE_TOPIC:
             run.tree_count += 1
-            if last_tree is None or msg.turn_index >= last_tree.turn_index:
-                last_tree = msg
+            snapshots.append(msg)
+        elif topic == TREE_UPDATE_TOPIC:
+            updates.append(msg)
         elif topic == GROUND_TRUTH_TOPIC:
             run.truths.append(_truth(msg, log_time))
         elif topic == EVALUATION_TOPIC:
             run.evaluation = _json(msg.data, EVALUATION_TOPIC, run.problems)
         else:
             run.lexicon = _json(msg.data, LEXICON_TOPIC, run.problems)
-    if last_tree is not None:
-        run.tree = _tree(last_tree)
+    if snapshots:
+        run.tree = _tree(snapshots, updates, run.problems)
     run.turns.sort(key=lambda t: t.index)
     run.frames = {turn_stamps[key]: image for key, image in frames.items()
                   if key in turn_stamps}

@@ -3,8 +3,11 @@
 The `wac` node: Words-as-Classifiers over the categories the curiosity loop discovers.
 
 Follows /curiosity/turn (each turn's observed vector is an exemplar), /curiosity/interest_tree
-(which turns each category, a leaf, holds now) and /cozmo/ground_truth (what each frame shows,
-for the evaluation only). The classifiers retrain lazily, on the next request after the data
+and /curiosity/interest_tree_update (which turns each category, a leaf, holds now: a snapshot
+now and then and each turn's change, rebuilt by curiosity_common.tree_updates.TreeState) and
+/cozmo/ground_truth (what each frame shows, for the evaluation only). The category tree is
+rebuilt when a split adds categories and before a request, not at every turn (a rebuild costs
+O(tree)). The classifiers retrain lazily, on the next request after the data
 changed. Serves /grounding/classify (curiosity_msgs/srv/Classify), /grounding/label_category
 (curiosity_msgs/srv/LabelCategory) and /grounding/evaluate (std_srvs/srv/Trigger: the Markdown
 report in its message, the JSON on /grounding/evaluation). The words are published, latched, as
@@ -30,8 +33,9 @@ from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.ros.qos import LATCHED_QOS, TURN_QOS
 from curiosity_common.topics import (CLASSIFY_SERVICE, EVALUATE_SERVICE, EVALUATION_TOPIC,
                                      GROUND_TRUTH_TOPIC, LABEL_CATEGORY_SERVICE, LEXICON_TOPIC,
-                                     TREE_TOPIC, TURN_TOPIC)
-from curiosity_msgs.msg import GroundTruth, InterestTree, Turn
+                                     TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC)
+from curiosity_common.tree_updates import TreeState, TreeUpdateError
+from curiosity_msgs.msg import GroundTruth, InterestTree, InterestTreeUpdate, Turn
 from curiosity_msgs.srv import Classify, LabelCategory
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 import rclpy.logging
@@ -78,8 +82,13 @@ class WacNode(Node):
         self._evaluation_pub = self.create_publisher(String, EVALUATION_TOPIC,
                                                      LATCHED_QOS)
         self._turns = self.create_subscription(Turn, TURN_TOPIC, self._on_turn, TURN_QOS)
+        self._tree_state = TreeState()
+        self._tree_built = None          # the TreeState.changes the grounder's tree is of
+        self._tree_gap_warned = False
         self._trees = self.create_subscription(
             InterestTree, TREE_TOPIC, self._on_tree, LATCHED_QOS)
+        self._tree_updates = self.create_subscription(
+            InterestTreeUpdate, TREE_UPDATE_TOPIC, self._on_tree_update, TURN_QOS)
         self._truth = self.create_subscription(
             GroundTruth, GROUND_TRUTH_TOPIC, self._on_ground_truth, GROUND_TRUTH_QOS)
         self.create_service(Classify, CLASSIFY_SERVICE, self._classify)
@@ -87,7 +96,7 @@ class WacNode(Node):
         self.create_service(Trigger, EVALUATE_SERVICE, self._evaluate)
         self._publish_lexicon()
         self.get_logger().info(
-            f'wac up; following /curiosity/turn and /curiosity/interest_tree; '
+            f'wac up; following /curiosity/turn and /curiosity/interest_tree(_update); '
             f'{len(lexicon)} words; serving /grounding/classify, /grounding/label_category, '
             f'/grounding/evaluate')
 
@@ -211,17 +220,50 @@ class WacNode(Node):
             self.get_logger().warning(line)
 
     def _on_tree(self, tree):
+        if self._tree_state.ready and tree.regions and \
+                tree.regions[0].point_count < self._tree_state.point_count:
+            return                      # older than the tree the updates brought
+        if self._use_tree(tree.regions, tree.turn_index):
+            self._tree_state.apply_snapshot(tree.turn_index, tree.regions)
+            self._tree_built = self._tree_state.changes
+            self._tree_gap_warned = False
+
+    def _on_tree_update(self, update):
+        state = self._tree_state
+        known = len(state.regions_by_id)
+        if not state.ready:
+            return                      # joined mid-run: the latched snapshot is on its way
+        try:
+            state.apply_update(update.turn_index, update.base_point_count, update.regions)
+        except TreeUpdateError as error:
+            if not self._tree_gap_warned:   # once per gap: the next snapshot closes it
+                self._tree_gap_warned = True
+                self.get_logger().warning(f'interest-tree update ignored: {error}; waiting '
+                                          'for the next snapshot')
+            return
+        if len(state.regions_by_id) != known:
+            self._sync_tree()           # a split: new categories
+
+    def _sync_tree(self):
+        """Bring the grounder's category tree up to the tree held (before it is used)."""
+        state = self._tree_state
+        if state.ready and self._tree_built != state.changes:
+            self._tree_built = state.changes
+            self._use_tree(state.regions(), state.turn_index)
+
+    def _use_tree(self, regions, turn_index):
         before = self.grounder.categories
         try:
-            categories = self.grounder.set_tree(tree.regions, tree.turn_index)
+            categories = self.grounder.set_tree(regions, turn_index)
         except CategoryTreeError as error:
             kept = ('no tree yet' if self.grounder.tree is None else
                     f'the tree of turn {self.grounder.tree.turn_index} stays in use')
             self.get_logger().warning(
-                f'interest tree at turn {tree.turn_index} ignored ({kept}): {error}')
-            return
+                f'interest tree at turn {turn_index} ignored ({kept}): {error}')
+            return False
         if categories != before or self.grounder.tree.turn_index == 0:
-            self.get_logger().info(f'categories at turn {tree.turn_index}: {categories}')
+            self.get_logger().info(f'categories at turn {turn_index}: {categories}')
+        return True
 
     def _on_ground_truth(self, truth):
         try:
@@ -246,6 +288,7 @@ class WacNode(Node):
 
     def _classify(self, request, response):
         response.prediction.header = request.observation.header
+        self._sync_tree()
         try:
             answer = self.grounder.classify(request.observation.sensory_vector)
         except (ValueError, NotTrainedError) as error:
@@ -261,6 +304,7 @@ class WacNode(Node):
         return response
 
     def _label(self, request, response):
+        self._sync_tree()
         before = self.grounder.lexicon.words
         try:
             category, word = self.grounder.label(request.word, request.category_id,
@@ -285,6 +329,7 @@ class WacNode(Node):
                 raise OSError(f'cannot save the lexicon to {path}: {error}') from None
 
     def _evaluate(self, request, response):
+        self._sync_tree()
         try:
             result = self.grounder.evaluate()
         except ValueError as error:
