@@ -2,15 +2,20 @@
 """
 Benchmark of run bags: the cost of recording per turn and the speed of replay and resume.
 
-    python bench/bags.py [--turns 300] [--dim 519]
+    python bench/bags.py [--turns 300] [--dim 519] [--bag bags/<run-id> | --bag '']
 
 A 300-turn experiment-2 run (a toy world of dim-d vectors, the agent's own turns and trees) is
 recorded with the recorder's BagWriter: per turn a Turn, an InterestTree snapshot, an
 Observation, a 320x240 rgb8 frame and a GroundTruth, each flushed to disk as the recorder does.
-Printed (one JSON line each):
+Its frame is uniform noise, which no compressor shrinks: the recorded bag's figures are the
+ones to read for compression. Printed (one JSON line each):
 
 - record: the writer's time per turn (serialized messages in, on disk out; the recorder's own
-  process pays it, not the loop) and the bytes per turn;
+  process pays it, not the loop) and the bytes per turn, with each chunk compression (none,
+  zstd at the writer's level and at level 3): also bytes per turn with the frames aside and the
+  median time per message of a frame and of a Turn;
+- recorded: the same for the messages of a recorded bag (`--bag`, by default the newest bag
+  under bags/ if there is one) written again, as recorded, by the BagWriter;
 - publish: what the curiosity node pays per turn for recording (publishing the frame and the
   observation through rclpy, no subscriber);
 - replay: reading the bag's turns and snapshots and rebuilding the interest tree with the
@@ -21,6 +26,7 @@ Printed (one JSON line each):
 import argparse
 import json
 import pathlib
+import struct
 import sys
 import tempfile
 import time
@@ -31,6 +37,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 for package in ('curiosity_core', 'curiosity_common', 'curiosity_bag'):
     sys.path.insert(0, str(ROOT / 'src' / package))
 
+from curiosity_bag import bag_writer  # noqa: E402
 from curiosity_bag.bag_layout import bag_topics, curiosity_typestore  # noqa: E402
 from curiosity_bag.bag_reader import RunBag  # noqa: E402
 from curiosity_bag.bag_writer import BagWriter  # noqa: E402
@@ -110,21 +117,112 @@ def simulate(turns, dim, seed=0):
     return config, out
 
 
-def bench_record(folder, run):
-    """Write the run as the recorder does; return (ms per turn, bytes per turn)."""
-    types = {topic: msgtype for topic, (msgtype, _) in bag_topics().items()}
-    serialized = [[(topic, bytes(STORE.serialize_cdr(m, types[topic]))) for topic, m in turn]
-                  for turn in run]
+def bytes_by_topic(folder):
+    """Return {topic: bytes on disk} of a bag's files: its chunks and their message indexes."""
+    from mcap.reader import make_reader
+    sizes = {None: 0}                       # None: headers, metadata, the summary
+    for path in folder.glob('*.mcap'):
+        data = path.read_bytes()
+        with open(path, 'rb') as handle:
+            channels = make_reader(handle).get_summary().channels
+        offset, pending = 8, 0
+        while offset + 9 <= len(data) - 8:
+            opcode, length = data[offset], struct.unpack_from('<Q', data, offset + 1)[0]
+            size = 9 + length
+            if opcode == 0x06:              # a chunk: its message index, next, names its topic
+                pending += size
+            elif opcode == 0x07:
+                topic = channels[struct.unpack_from('<H', data, offset + 9)[0]].topic
+                sizes[topic] = sizes.get(topic, 0) + pending + size
+                pending = 0
+            else:
+                sizes[None] += size
+            offset += size
+        sizes[None] += len(data) - offset + pending
+    return sizes
+
+
+def write_bag(folder, turns, compression, level=None):
+    """
+    Write serialized turns [[(topic, log time, data)]] with a BagWriter, timing each message.
+
+    Return {'ms_per_turn', 'bytes_per_turn', 'bytes_per_turn_without_frames', 'ms_frame',
+    'ms_turn'} (the last two: median ms per message on that topic).
+    """
     info = encode_run_info({'run_id': 'bench', 'preset': 'experiment2', 'seed': 0})
-    start = time.perf_counter()
-    writer = BagWriter(folder, folder.name, bag_topics(), STORE, info, split_turns=100)
-    for index, turn in enumerate(serialized):
-        for offset, (topic, data) in enumerate(turn):
-            writer.write(topic, (index + 1) * 10**8 + offset, data)
-    writer.close()
-    elapsed = time.perf_counter() - start
+    saved = bag_writer.ZSTD_LEVEL
+    bag_writer.ZSTD_LEVEL = saved if level is None else level
+    per_topic = {FRAME_TOPIC: [], TURN_TOPIC: []}
+    try:
+        clock = time.perf_counter
+        start = clock()
+        writer = BagWriter(folder, folder.name, bag_topics(), STORE, info, split_turns=100,
+                           compression=compression)
+        for turn in turns:
+            for topic, stamp, data in turn:
+                before = clock()
+                writer.write(topic, stamp, data)
+                if topic in per_topic:
+                    per_topic[topic].append(clock() - before)
+        writer.close()
+        elapsed = clock() - start
+    finally:
+        bag_writer.ZSTD_LEVEL = saved
     size = sum(p.stat().st_size for p in folder.glob('*.mcap'))
-    return elapsed / len(run) * 1e3, size / len(run)
+    frames = bytes_by_topic(folder).get(FRAME_TOPIC, 0)
+    return {'ms_per_turn': round(elapsed / len(turns) * 1e3, 3),
+            'kib_per_turn': round(size / len(turns) / 1024, 1),
+            'bytes_per_turn_without_frames': round((size - frames) / len(turns)),
+            'ms_frame': round(float(np.median(per_topic[FRAME_TOPIC] or [0])) * 1e3, 3),
+            'ms_turn': round(float(np.median(per_topic[TURN_TOPIC] or [0])) * 1e3, 3)}
+
+
+CASES = (('', None), ('zstd', None), ('zstd', 3))      # none, the writer's level, rosbags'
+
+
+def bench_record(folder, run):
+    """Write the run as the recorder does, once per case; return [(case, figures)]."""
+    types = {topic: msgtype for topic, (msgtype, _) in bag_topics().items()}
+    turns = [[(topic, (index + 1) * 10**8 + offset, bytes(STORE.serialize_cdr(m, types[topic])))
+              for offset, (topic, m) in enumerate(turn)] for index, turn in enumerate(run)]
+    return [((compression, _level(compression, level)),
+             write_bag(folder / f'case{number}', turns, compression, level))
+            for number, (compression, level) in enumerate(CASES)]
+
+
+def _level(compression, level):
+    """Return the zstd level a case writes at (None: no compression)."""
+    if not compression:
+        return None
+    return bag_writer.ZSTD_LEVEL if level is None else level
+
+
+def recorded_turns(bag):
+    """Return a recorded bag's messages as [[(topic, log time, data)]] a turn, and the count."""
+    from mcap.reader import make_reader
+    known = bag_topics()
+    messages = []
+    for path in sorted(bag.glob('*.mcap'), key=lambda p: int(p.stem.rsplit('_', 1)[1])):
+        with open(path, 'rb') as handle:
+            messages += [(channel.topic, message.log_time, message.data)
+                         for _, channel, message in make_reader(handle).iter_messages()
+                         if channel.topic in known]
+    turns, current = [], []
+    for message in messages:
+        current.append(message)
+        if message[0] == TURN_TOPIC:
+            turns.append(current)
+            current = []
+    if current:
+        turns.append(current)
+    return turns, sum(1 for m in messages if m[0] == TURN_TOPIC)
+
+
+def newest_bag():
+    """Return the newest bag folder under bags/ (or None)."""
+    found = sorted((p for p in (ROOT / 'bags').glob('*/metadata.yaml')),
+                   key=lambda p: p.stat().st_mtime)
+    return found[-1].parent if found else None
 
 
 def bench_publish(turns):
@@ -182,14 +280,26 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0].strip())
     parser.add_argument('--turns', type=int, default=300)
     parser.add_argument('--dim', type=int, default=519)
+    parser.add_argument('--bag', default=None,
+                        help="a recorded bag to write again ('' for none; default: the newest "
+                        'under bags/)')
     args = parser.parse_args()
     config, run = simulate(args.turns, args.dim)
     with tempfile.TemporaryDirectory() as tmp:
-        folder = pathlib.Path(tmp) / 'bench'
-        ms, size = bench_record(folder, run)
-        print(json.dumps({'case': 'record', 'turns': args.turns, 'dim': args.dim,
-                          'ms_per_turn': round(ms, 3), 'kib_per_turn': round(size / 1024, 1),
-                          'target_ms': 2.0}))
+        for (compression, level), figures in bench_record(pathlib.Path(tmp) / 'toy', run):
+            print(json.dumps({'case': 'record', 'turns': args.turns, 'dim': args.dim,
+                              'compression': compression, 'zstd_level': level, **figures,
+                              'target_ms': 2.0, 'frame': 'uniform noise (incompressible)'}))
+        bag = newest_bag() if args.bag is None else pathlib.Path(args.bag) if args.bag else None
+        if bag is not None:
+            turns, count = recorded_turns(bag)
+            for number, (compression, level) in enumerate(CASES):
+                figures = write_bag(pathlib.Path(tmp) / f'recorded{number}', turns, compression,
+                                    level)
+                print(json.dumps({'case': 'recorded', 'bag': str(bag), 'turns': count,
+                                  'compression': compression,
+                                  'zstd_level': _level(compression, level), **figures}))
+        folder = pathlib.Path(tmp) / 'toy' / 'case1'          # the default: zstd
         print(json.dumps({'case': 'publish', 'ms_per_turn': round(bench_publish(args.turns), 3),
                           'what': 'frame 320x240 rgb8 + 519-d observation, rclpy'}))
         seconds, checks, matches = bench_replay(folder, config)

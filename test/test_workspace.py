@@ -83,6 +83,7 @@ def test_bad_parameter_is_a_clear_error(ros_env, package, exe, argument, named):
     ('curiosity', 'replay', ['-p', 'turn_topic:=bad topic!!'], "'bad topic!!'"),
     ('curiosity_bag', 'recorder', ['-p', 'split_turns:=-1'], 'split_turns'),
     ('curiosity_bag', 'recorder', ['-p', 'bag_root:=A_FILE'], "'bag_root'"),
+    ('curiosity_bag', 'recorder', ['-p', 'compression:=lz4'], "'compression' is 'lz4'"),
     ('cozmo_bridge', 'bridge', ['-p', 'camera_rate_hz:=fast'], "'camera_rate_hz'"),
     ('grounding', 'wac', ['-p', 'seed:=abc'], "'seed'"),
 ])

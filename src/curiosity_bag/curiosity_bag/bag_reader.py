@@ -21,6 +21,7 @@ import yaml
 
 from curiosity_bag.bag_layout import (ARENA_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC,
                                       typestore_from_bag)
+from curiosity_bag.bag_writer import zstd
 from curiosity_bag.errors import BagError
 from curiosity_bag.recovery import storage_problem
 from curiosity_bag.run_metadata import decode_run_info
@@ -90,8 +91,9 @@ class RunBag:
                     raise BagError(f'{self.path}: a {connection.topic} message at {stamp} ns '
                                    f'cannot be decoded ({error})') from None
                 yield connection.topic, stamp, message
-        except ReaderError as error:
-            raise BagError(f'{self.path}: cannot be read ({error}); '
+        except (ReaderError, zstd.ZstdError) as error:
+            # ZstdError: a compressed chunk whose bytes changed no longer decompresses.
+            raise BagError(f'{self.path}: cannot be read ({type(error).__name__}: {error}); '
                            f'{_reindex_hint(self.path)}') from None
         finally:
             reader.close()

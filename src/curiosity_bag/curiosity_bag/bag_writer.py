@@ -8,26 +8,48 @@ bags/<run-id>/.writing/<run-id>_<n>/, and moved beside metadata.yaml when it is 
 (closed, with its summary, and fsync'ed); metadata.yaml is rewritten (atomically) at the open, at
 each split and at the close, so it always describes the finished files.
 
-Crash safety: rosbags buffers a chunk of up to 1 MiB in memory; we close the chunk after every
-message and flush the file, so a message is in the kernel's page cache when write() returns and
-a SIGKILL of the process loses none of it. The unfinished file then lacks its summary:
-`curiosity_bag.recovery.reindex` rewrites it from the records it can read and rebuilds
-metadata.yaml. (Closing the chunk uses rosbags' McapWriter.close_chunk and its file object,
-which are not public API: pinned by rosbags 0.11.x; the tests read the files back.) Each chunk
-carries the CRC-32 of its records, which rosbags' writer leaves 0, so that a damaged message is
-found by every reader (rosbags, mcap, our recovery) instead of being used.
+Chunks: one message each, zstd-compressed by default (MCAP chunk compression 'zstd', level
+ZSTD_LEVEL, through rosbags' own CompressionMode.STORAGE; rosbag2's mcap plugin writes such
+chunks with its zstd presets); compression='' writes them uncompressed, as bags before it were.
+Readers need nothing new: rosbags, mcap and `ros2 bag` decompress chunks themselves.
+
+Crash safety: what a SIGKILL of the writing process may lose is at most the message whose
+write() had not returned. rosbags buffers a chunk of up to 1 MiB in memory; we close the chunk
+after every message (compressing it) and flush the file, so a message is in the kernel's page
+cache when write() returns. The unfinished file then lacks its summary (and may end in part of
+a chunk: the message being written): `curiosity_bag.recovery.reindex` rewrites it from the
+records it can read and rebuilds metadata.yaml. (Closing the chunk uses rosbags' McapWriter's
+close_chunk, chunk, compressor and file object, which are not public API: pinned by rosbags
+0.11.x; the tests read the files back.) Each chunk carries the CRC-32 of its uncompressed
+records, which rosbags' writer leaves 0, so that a damaged message is found by every reader
+(rosbags, mcap, our recovery) instead of being used. A power loss is another matter: only a
+finished file is fsync'ed.
 """
 
+import functools
 import os
 import pathlib
 import shutil
 import struct
+import sys
 import zlib
 
-from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
 import yaml
 
+if sys.version_info >= (3, 14):
+    from compression import zstd
+else:
+    from backports import zstd
+
 STAGING = '.writing'
+
+# MCAP chunk compressions the writer takes: '' (none) or 'zstd'.
+COMPRESSIONS = ('', 'zstd')
+# zstd level 1 (the mcap C++ writer's "Default"): writing a 230 kB camera frame takes ~0.5 ms
+# at level 1 and ~1.8 ms at level 3 (rosbags' default), for a file 2 % larger
+# (`python bench/bags.py` prints both).
+ZSTD_LEVEL = 1
 
 
 def file_stem(run_id, number):
@@ -64,6 +86,9 @@ def merge_metadata(files, custom_data, topics):
             },
             'message_count': totals[name],
         } for name, meta in topics.items()],
+        # rosbag2's own file or message compression (rosbag2_compression), which these bags
+        # never use. MCAP chunk compression belongs to the storage plugin and each chunk record
+        # names it: rosbag2's mcap plugin (and rosbags' CompressionMode.STORAGE) leave these ''.
         'compression_format': '',
         'compression_mode': '',
         'relative_file_paths': [f['path'] for f in files],
@@ -91,7 +116,8 @@ def write_metadata(bag_dir, document):
 
 
 # A Chunk record: opcode (1 byte), record length (8), message start and end time (8 + 8),
-# uncompressed size (8), then the uncompressed data's CRC-32 (4), which rosbags leaves 0.
+# uncompressed size (8), then the uncompressed records' CRC-32 (4), which rosbags leaves 0; the
+# compression's name and the (compressed) records follow, so the offset is the same for both.
 CHUNK_CRC_OFFSET = 1 + 8 + 8 + 8 + 8
 
 
@@ -101,6 +127,44 @@ def _set_chunk_crc(handle, chunk_start, checksum):
     handle.seek(chunk_start + CHUNK_CRC_OFFSET)
     handle.write(struct.pack('<I', checksum))
     handle.seek(end)
+
+
+def open_storage(folder, custom_data=None, compression='zstd'):
+    """
+    Return an open rosbags Writer (version 9, MCAP) at folder; write to it with write_message.
+
+    compression: the chunks', '' or 'zstd' (at ZSTD_LEVEL).
+    """
+    if compression not in COMPRESSIONS:
+        raise ValueError(f"compression '{compression}' is not one of {COMPRESSIONS}")
+    writer = Writer(folder, version=9, storage_plugin=StoragePlugin.MCAP)
+    if compression == 'zstd':
+        writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
+    for key, value in (custom_data or {}).items():
+        writer.set_custom_data(key, value)
+    writer.open()
+    if compression == 'zstd':
+        # rosbags compresses at zstd's default level (3); ZSTD_LEVEL costs less a message.
+        writer.storage.compressor = functools.partial(zstd.compress, level=ZSTD_LEVEL)
+    return writer
+
+
+def write_message(writer, connection, timestamp_ns, data):
+    """
+    Write one message as a chunk of its own, with its CRC, and flush the file.
+
+    When this returns the message is in the page cache. writer: from open_storage. A message
+    over rosbags' 1 MiB chunk limit is right too: rosbags' write() closes that chunk itself,
+    and its records are still in the buffer it leaves behind.
+    """
+    storage = writer.storage
+    chunk_start = storage.bio.tell()          # the last chunk was closed: this one starts here
+    pending = storage.chunk
+    writer.write(connection, timestamp_ns, data)
+    if storage.chunk is pending:
+        storage.close_chunk()
+    _set_chunk_crc(storage.bio, chunk_start, zlib.crc32(pending.bio.getbuffer()))
+    storage.bio.flush()
 
 
 def header_stamp_ns(data):
@@ -126,12 +190,19 @@ class BagWriter:
     the small tree). So a turn's messages share a file however late its frame comes, and the
     next turn's first message on one of those topics (`turn_data_topics`, `turn_topic`,
     `tree_topic`) opens the next file: messages after the last turn stay in the last file.
+
+    compression: the MCAP chunk compression, 'zstd' (default) or '' (none). Every message is a
+    chunk of its own, with the CRC-32 of its records, and is in the page cache when write()
+    returns: a SIGKILL loses at most the message being written (reindex recovers the rest).
     """
 
     def __init__(self, bag_dir, run_id, topics, typestore, custom_data=None, *,
                  turn_topic='/curiosity/turn', tree_topic='/curiosity/interest_tree',
                  turn_data_topics=('/curiosity/frame', '/curiosity/observation'),
-                 split_turns=100, split_bytes=0):
+                 split_turns=100, split_bytes=0, compression='zstd'):
+        if compression not in COMPRESSIONS:
+            raise ValueError(f"compression '{compression}' is not one of {COMPRESSIONS}")
+        self.compression = compression
         self.bag_dir = pathlib.Path(bag_dir)
         self.run_id = run_id
         self.typestore = typestore
@@ -180,11 +251,7 @@ class BagWriter:
     def _open_file(self):
         stem = file_stem(self.run_id, self._number)
         self._number += 1
-        writer = Writer(self.bag_dir / STAGING / stem, version=9,
-                        storage_plugin=StoragePlugin.MCAP)
-        for key, value in self.custom_data.items():
-            writer.set_custom_data(key, value)
-        writer.open()
+        writer = open_storage(self.bag_dir / STAGING / stem, self.custom_data, self.compression)
         self._connections = {
             topic: writer.add_connection(topic, meta['type'], msgdef=meta['msgdef'],
                                          rihs01=meta['hash'], offered_qos_profiles=meta['qos'])
@@ -194,7 +261,7 @@ class BagWriter:
                       'counts': {}, 'turns': 0, 'last_turn_ns': -1, 'snapshot_after_it': False}
 
     def write(self, topic, timestamp_ns, data):
-        """Write one serialized (CDR) message; it is on disk when this returns."""
+        """Write one serialized (CDR) message; it is in the page cache when this returns."""
         if topic not in self.topics:
             raise KeyError(f"topic '{topic}' is not one of the bag's: {sorted(self.topics)}")
         stamp = header_stamp_ns(data) if self.topics[topic]['stamped'] else None
@@ -202,13 +269,7 @@ class BagWriter:
             self.split()
         if self._writer is None:
             self._open_file()
-        self._writer.write(self._connections[topic], timestamp_ns, data)
-        storage = self._writer.storage
-        checksum = zlib.crc32(storage.chunk.bio.getbuffer())
-        chunk_start = storage.bio.tell()
-        storage.close_chunk()
-        _set_chunk_crc(storage.bio, chunk_start, checksum)
-        storage.bio.flush()
+        write_message(self._writer, self._connections[topic], timestamp_ns, data)
         record = self._file
         record['start_ns'] = min(record['start_ns'], timestamp_ns)
         record['end_ns'] = max(record['end_ns'], timestamp_ns)
@@ -220,7 +281,7 @@ class BagWriter:
             record['last_turn_ns'], record['snapshot_after_it'] = stamp, False
         elif stamp is not None and topic == self.tree_topic and stamp > record['last_turn_ns']:
             record['snapshot_after_it'] = True
-        if self.split_bytes and storage.bio.tell() >= self.split_bytes:
+        if self.split_bytes and self._writer.storage.bio.tell() >= self.split_bytes:
             self.split()
 
     def _starts_a_later_turn(self, topic, stamp):

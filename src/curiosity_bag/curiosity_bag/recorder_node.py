@@ -27,7 +27,7 @@ import pathlib
 import time
 
 from curiosity_bag.bag_layout import bag_topics, curiosity_typestore, TOPICS
-from curiosity_bag.bag_writer import BagWriter
+from curiosity_bag.bag_writer import BagWriter, COMPRESSIONS
 from curiosity_bag.run_metadata import (arena_custom_data, encode_run_info, git_revision,
                                         package_versions)
 from curiosity_common.ros.node_main import run_node
@@ -110,6 +110,9 @@ class RecorderNode(Node):
             ('split_bytes', 0, 'start a new storage file once one holds this many bytes '
              '(0: never), like ros2 bag record --max-bag-size',
              {'integer_range': int_range(0, 2**62)}),
+            ('compression', 'zstd', "MCAP chunk compression: 'zstd' (level 1) or '' (none); "
+             'a chunk is one message either way, so a SIGKILL loses at most the one being '
+             'written', {}),
             ('log_every_s', 5.0, 'seconds between two progress lines (latest tree, turns '
              'recorded; the first is always logged)',
              {'floating_point_range': float_range(0.0, 3600.0)}),
@@ -120,6 +123,9 @@ class RecorderNode(Node):
         self.p = {name: self.get_parameter(name).value for name, *_ in specs}
         if self.p['run_id']:
             check_run_id(self.p['run_id'])
+        if self.p['compression'] not in COMPRESSIONS:
+            raise ValueError(f"parameter 'compression' is '{self.p['compression']}'; expected "
+                             f"one of {COMPRESSIONS}")
         root = pathlib.Path(self.p['bag_root'])
         if root.exists() and not root.is_dir():
             raise ValueError(f"parameter 'bag_root' is '{root}', which is not a folder; "
@@ -160,6 +166,7 @@ class RecorderNode(Node):
             self.writer = BagWriter(root / candidate, candidate, bag_topics(),
                                     curiosity_typestore(), custom_data,
                                     turn_data_topics=TURN_DATA_TOPICS,
+                                    compression=self.p['compression'],
                                     split_turns=self.p['split_turns'],
                                     split_bytes=self.p['split_bytes'])
         except (OSError, LookupError, ValueError) as error:

@@ -6,15 +6,19 @@ Make a run's bag folder whole again after a crash (like `ros2 bag reindex`), and
 
 Reads every MCAP file of the folder -- the finished ones beside metadata.yaml and the one the
 recorder was writing in .writing/ -- with mcap's non-seeking reader, as far as each goes; a file
-without its summary (the recorder was killed) or cut short is rewritten, with rosbags' Writer,
-from the records it holds; then metadata.yaml is rebuilt from the files (custom_data is kept
-from the old metadata.yaml or, failing that, from a finished file's own copy of it).
+without its summary (the recorder was killed) or cut short is rewritten, the way the recorder
+writes (bag_writer.open_storage, write_message: a chunk a message, with its CRC, compressed as
+the file was), from the records it holds; then metadata.yaml is rebuilt from the files
+(custom_data is kept from the old metadata.yaml or, failing that, from a finished file's own
+copy of it). Chunks may be uncompressed (older bags) or zstd (or lz4) compressed; a chunk
+whose data no longer decompresses, or whose records' CRC does not match, is named and left out.
 
 Bad input -- not a folder, no MCAP file, a file that is not MCAP, a bag of another project --
 raises BagError, whose message names the file and what is wrong; the command prints it and
 exits 1 (never a traceback).
 """
 
+import dataclasses
 import io
 import pathlib
 import re
@@ -25,15 +29,15 @@ import zlib
 from mcap.data_stream import ReadDataStream
 from mcap.exceptions import EndOfFile, McapError
 from mcap.reader import make_reader
-from mcap.records import Channel, Chunk, Message, Metadata, Schema
+from mcap.records import Channel, Chunk, Message, MessageIndex, Metadata, Schema
 from mcap.stream_reader import breakup_chunk, StreamReader
-from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.rosbag2.metadata import dump_qos_v9, parse_qos
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 import yaml
 
 from curiosity_bag.bag_layout import TOPICS, TURN_TOPIC
-from curiosity_bag.bag_writer import merge_metadata, STAGING, write_metadata
+from curiosity_bag.bag_writer import (merge_metadata, open_storage, STAGING, write_message,
+                                      write_metadata, zstd)
 from curiosity_bag.cli import run_on_bags
 from curiosity_bag.errors import BagError
 
@@ -78,7 +82,9 @@ class Scan:
         self.channels = {}         # id -> Channel
         self.messages = []         # (channel id, log time, data)
         self.custom_data = None    # from rosbags' serialized_metadata record, when present
-        self.damaged = []          # what the chunks whose CRC does not match held (left out)
+        self.damaged = []          # what the damaged chunks held, and why (left out)
+        self.compressions = set()  # of the chunks read ('' for none)
+        self._unnamed = None       # the last chunk read, when undecodable: named as read on
         self.problem = None        # why reading stopped early (None: the file is whole)
         self.complete = False      # it has its footer
         self._read()
@@ -98,22 +104,29 @@ class Scan:
                     self._chunk(record)
                 else:
                     self._take(record)
+            self._unnamed = None
             self.complete = storage_problem(self.path) is None
+            if self.damaged and self.complete:
+                self._summary_channels(data)
+            self._drop_orphans()
             if not self.complete:
                 self.problem = 'has no MCAP summary (not closed)'
             elif self.damaged:
-                self.problem = 'has damaged chunks (CRC mismatch): ' + '; '.join(self.damaged)
+                self.problem = 'has damaged chunks: ' + '; '.join(self.damaged)
         except EndOfFile:
             self.problem = (f'ends after {len(self.messages)} messages without its MCAP '
                             'summary (not closed, or cut short)')
+            self._drop_orphans()
         except McapError as error:
             self.problem = (f'is corrupt after {len(self.messages)} messages '
                             f'({type(error).__name__}: {error})')
             self._resync(data)
+            self._drop_orphans()
         except Exception as error:  # noqa: B902 - struct errors of a cut-off record
             self.problem = (f'is cut short after {len(self.messages)} messages '
                             f'({type(error).__name__}: {error})')
             self._resync(data)
+            self._drop_orphans()
 
     def _resync(self, data):
         """Read every chunk the file's summary indexes, past a damaged one, if it has one."""
@@ -133,14 +146,41 @@ class Scan:
             try:
                 chunk = Chunk.read(ReadDataStream(io.BytesIO(
                     data[start:index.chunk_start_offset + index.chunk_length])))
-                self._chunk(chunk)
+                self._chunk(chunk, dict.fromkeys(index.message_index_offsets))
             except Exception:  # noqa: B902 - a chunk whose framing is broken: left out
                 unreadable += 1
         self.messages.sort(key=lambda m: m[1])
         self.problem += (f'; read again by its chunk index: {len(self.messages)} messages '
                          f'(the stream gave {read_before}), {unreadable} chunk(s) unreadable')
 
+    def _summary_channels(self, data):
+        """Take the channels a damaged chunk held (the first has them) from the summary."""
+        try:
+            summary = make_reader(io.BytesIO(data)).get_summary()
+        except Exception:  # noqa: B902 - no readable summary: the stream's channels are all
+            return
+        if summary is not None:
+            for key, schema in summary.schemas.items():
+                self.schemas.setdefault(key, schema)
+            for key, channel in summary.channels.items():
+                self.channels.setdefault(key, channel)
+
+    def _drop_orphans(self):
+        """Leave out (and name) messages of a channel whose record was in a damaged chunk."""
+        orphans = {}
+        for message in self.messages:
+            if message[0] not in self.channels:
+                orphans[message[0]] = orphans.get(message[0], 0) + 1
+        if orphans:
+            self.messages = [m for m in self.messages if m[0] in self.channels]
+            self.damaged += [f'{count} messages of channel {channel} (its channel record was '
+                             'in a damaged chunk)' for channel, count in sorted(orphans.items())]
+
     def _take(self, record):
+        if isinstance(record, MessageIndex):
+            self._name_undecodable({record.channel_id: len(record.records)})
+            return
+        self._unnamed = None
         if isinstance(record, Schema):
             self.schemas[record.id] = record
         elif isinstance(record, Channel):
@@ -150,20 +190,64 @@ class Scan:
         elif isinstance(record, Metadata) and record.name == 'rosbag2':
             self._custom_data(record.metadata.get('serialized_metadata', ''))
 
-    def _chunk(self, chunk):
-        # A chunk written with a CRC (0 = none, as older files have) that no longer matches
-        # holds bytes that changed on disk: its messages are named and left out, never used.
-        records = breakup_chunk(chunk)
-        if not chunk.uncompressed_crc or zlib.crc32(_chunk_data(chunk)) == \
-                chunk.uncompressed_crc:
-            for record in records:
-                self._take(record)
+    def _chunk(self, chunk, channels=None):
+        # A chunk written with a CRC (0 = none, as older files have) that no longer matches, or
+        # whose compressed data no longer decompresses, holds bytes that changed on disk: its
+        # messages are named and left out, never used. channels: {channel id: None} of its
+        # messages, from the chunk index (the stream gives them in the message indexes after
+        # the chunk).
+        self.compressions.add(chunk.compression)
+        self._unnamed = None
+        try:
+            data = _chunk_data(chunk)
+            reason = None
+        except Exception as error:  # noqa: B902 - zstd and lz4 raise kinds of their own
+            reason = (f'its {chunk.compression} data does not decompress: '
+                      f'{type(error).__name__}: {error}')
+        if reason is None:
+            plain = dataclasses.replace(chunk, compression='', data=data)
+            if not chunk.uncompressed_crc or zlib.crc32(data) == chunk.uncompressed_crc:
+                for record in breakup_chunk(plain):
+                    self._take(record)
+                return
+            try:
+                records = breakup_chunk(plain)
+            except Exception:  # noqa: B902 - records too damaged to read: the chunk is named
+                reason = 'its CRC does not match and its records do not parse'
+        if reason is not None:
+            self.damaged.append('')
+            self._unnamed = {'at': len(self.damaged) - 1, 'chunk': chunk, 'reason': reason,
+                             'counts': {}}
+            self._name_undecodable(channels or {})
             return
         for record in records:
             if isinstance(record, Message):
-                self.damaged.append(self._describe(record))
+                self.damaged.append(self._describe(record) + ' (its chunk CRC does not match)')
             else:
                 self._take(record)
+        self._unnamed = None
+
+    def _name_undecodable(self, counts):
+        """Name the undecodable chunk just read: {channel id: messages (None: unknown)}."""
+        if self._unnamed is None:
+            return
+        known = self._unnamed['counts']
+        for channel_id, count in counts.items():
+            topic = self.topic(channel_id) if channel_id in self.channels else \
+                f'channel {channel_id}'
+            known[topic] = count
+        chunk = self._unnamed['chunk']
+        span = (f'logged at {chunk.message_start_time} ns'
+                if chunk.message_start_time == chunk.message_end_time else
+                f'logged from {chunk.message_start_time} to {chunk.message_end_time} ns')
+        topics = ', '.join(known)
+        if None not in known.values() and sum(known.values()) == 1:
+            what = f'a {topics} message'
+        elif None not in known.values() and known:
+            what = f'{sum(known.values())} messages on {topics}'
+        else:
+            what = 'a chunk' + (f' of {topics} messages' if topics else '')
+        self.damaged[self._unnamed['at']] = f"{what} {span} ({self._unnamed['reason']})"
 
     def _describe(self, message):
         topic = self.topic(message.channel_id) if message.channel_id in self.channels else \
@@ -211,11 +295,19 @@ class Scan:
 
 
 def _chunk_data(chunk):
-    """Return a chunk's uncompressed records (the recorder writes them uncompressed)."""
+    """Return a chunk's uncompressed records; raise when they do not decompress whole."""
     if chunk.compression == 'zstd':
-        import zstandard
-        return zstandard.decompress(chunk.data, chunk.uncompressed_size)
-    return chunk.data
+        data = zstd.decompress(chunk.data)
+    elif chunk.compression == 'lz4':
+        import lz4.frame
+        data = lz4.frame.decompress(chunk.data)
+    elif chunk.compression:
+        raise ValueError(f"unknown chunk compression '{chunk.compression}'")
+    else:
+        return chunk.data
+    if len(data) != chunk.uncompressed_size:
+        raise ValueError(f'{len(data)} bytes, not the {chunk.uncompressed_size} it says')
+    return data
 
 
 def _topic_info(scans):
@@ -251,10 +343,10 @@ def _rewrite(scan, target, topics):
     staging = target.parent / STAGING / ('reindex-' + target.stem)
     shutil.rmtree(staging, ignore_errors=True)
     staging.parent.mkdir(parents=True, exist_ok=True)
-    writer = Writer(staging / target.stem, version=9, storage_plugin=StoragePlugin.MCAP)
-    for key, value in (scan.custom_data or {}).items():
-        writer.set_custom_data(str(key), str(value))
-    writer.open()
+    # Compressed as the file was: zstd if any of its chunks was compressed, else none.
+    compression = 'zstd' if scan.compressions - {''} else ''
+    writer = open_storage(staging / target.stem, {str(k): str(v) for k, v in
+                                                  (scan.custom_data or {}).items()}, compression)
     connections = {}
     for channel_id, channel in scan.channels.items():
         meta = topics[channel.topic]
@@ -262,7 +354,7 @@ def _rewrite(scan, target, topics):
             channel.topic, meta['type'], msgdef=meta['msgdef'], rihs01=meta['hash'] or 'RIHS01_',
             offered_qos_profiles=meta['qos'])
     for channel_id, stamp, data in scan.messages:
-        writer.write(connections[channel_id], stamp, data)
+        write_message(writer, connections[channel_id], stamp, data)
     writer.close()
     written = staging / target.stem / f'{target.stem}.mcap'
     written.replace(target)
@@ -313,7 +405,7 @@ def reindex(bag_dir):
                     shutil.copy2(path, backup)
                 report.append(f'{path}: the original is kept as {backup}')
             for damaged in scan.damaged:
-                report.append(f'{path}: left out {damaged}: its chunk CRC does not match')
+                report.append(f'{path}: left out {damaged}')
             _rewrite(scan, target, topics)
             if path.parent != bag_dir and path.exists():
                 path.unlink()

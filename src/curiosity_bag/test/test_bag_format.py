@@ -1,15 +1,21 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """Bag format versions: older ones read and upgrade, newer and foreign ones are refused."""
 
+import functools
 import types
 
+from curiosity_bag import synthetic
 from curiosity_bag.bag_reader import RunBag
+from curiosity_bag.bag_writer import BagWriter
 from curiosity_bag.errors import BagError
 from curiosity_bag.recorder_node import run_description
+from curiosity_bag.recovery import reindex
 from curiosity_bag.run_metadata import (decode_run_info, encode_run_info, FORMAT,
                                         FORMAT_VERSION)
 from curiosity_bag.synthetic import write_run
 from curiosity_bag.upgrade import main as upgrade_main, upgrade
+from mcap.records import Chunk
+from mcap.stream_reader import StreamReader
 import pytest
 import yaml
 
@@ -43,11 +49,26 @@ def test_a_format_1_bag_reads_and_upgrades(tmp_path):
     assert run.info['bag_format_version'] == 1 and run.info['messages_version'] == '1'
     assert len(run.turns()) == 5
     line = upgrade(bag)
-    assert 'bag format 1 -> 2' in line and (bag / 'metadata.yaml.v1').is_file()
+    assert f'bag format 1 -> {FORMAT_VERSION}' in line and (bag / 'metadata.yaml.v1').is_file()
     assert _custom_data(bag)['bag_format'] == FORMAT
     assert _custom_data(bag)['messages_version'] == '1' and _custom_data(bag)['seed'] == '2'
-    assert RunBag(bag).info['bag_format_version'] == 2 and len(RunBag(bag).turns()) == 5
+    assert RunBag(bag).info['bag_format_version'] == FORMAT_VERSION
+    assert len(RunBag(bag).turns()) == 5
     assert 'nothing to do' in upgrade(bag)
+
+
+def test_a_bag_of_uncompressed_chunks_reads_and_reindexes_as_before(tmp_path, monkeypatch):
+    # Chunk compression is the storage's, not the layout's: bags recorded before zstd chunks
+    # (one uncompressed chunk a message) keep their format version and read as they did.
+    monkeypatch.setattr(synthetic, 'BagWriter', functools.partial(BagWriter, compression=''))
+    bag = tmp_path / 'plain'
+    write_run(bag, 12, split_turns=5, close=False)
+    assert 'rebuilt from 3 files' in reindex(bag)[-1]
+    assert [t.index for t in RunBag(bag).turns()] == list(range(12))
+    for path in bag.glob('*.mcap'):
+        with open(path, 'rb') as handle:
+            assert {r.compression for r in StreamReader(handle, emit_chunks=True).records
+                    if isinstance(r, Chunk)} == {''}, path
 
 
 def test_a_newer_format_is_refused_with_a_message(tmp_path):
