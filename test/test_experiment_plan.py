@@ -113,3 +113,12 @@ def test_our_preset_is_experiment2_plus_its_options_and_the_papers_are_not(tmp_p
     assert ours.perception == {**paper.perception, **OUR_PERCEPTION}
     assert ours.wac == OUR_WAC and paper.wac == {}
     assert dict(commands(paper))['wac'][-3:] == ['--ros-args', '-p', 'seed:=0']
+
+
+def test_the_bridge_streams_no_camera_during_a_run_unless_asked(tmp_path):
+    # Each turn's frame comes in the motion's result; a 15 Hz stream nobody reads costs CPU.
+    bridge = dict(commands(make_plan('experiment2', 0, 5, tmp_path, 'x.yaml')))['bridge']
+    assert 'camera_rate_hz:=0.0' in bridge
+    asked = make_plan('experiment2', 0, 5, tmp_path, 'x.yaml',
+                      overrides=parse_overrides(['bridge.camera_rate_hz=15.0']))
+    assert dict(commands(asked))['bridge'][-2:] == ['-p', 'camera_rate_hz:=15.0']

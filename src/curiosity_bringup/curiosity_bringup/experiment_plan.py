@@ -232,6 +232,9 @@ def commands(plan):
         raise ValueError("--set recorder.*: the 'bag' recorder (`ros2 bag record`) has no "
                          'parameters')
     layout = {'layout_file': plan.layout} if plan.layout else {}
+    # Nothing reads the bridge's 15 Hz camera stream during a run (each turn's frame comes in
+    # the motion's result): off, unless --set bridge.camera_rate_hz=... asks for it.
+    layout['camera_rate_hz'] = 0.0
     return [
         ('recorder', recorder + extra.get('recorder', [])),
         ('wac', ['ros2', 'run', 'grounding', 'wac', *_ros_args(dict(seed=plan.seed, **plan.wac)),
