@@ -123,7 +123,11 @@ class BridgeNode(Node):
         self._arena_pub.publish(arena)
         actions = ReentrantCallbackGroup()
         # rclpy keeps a finished goal's result for result_timeout (900 s by default): with a
-        # frame in every result that is ~165 kB a turn of memory for 15 minutes.
+        # frame in every result that is ~165 kB a turn of memory for 15 minutes. Every goal kept
+        # is also in every GoalStatusArray the server publishes (a few a goal), which each
+        # client decodes: at 18 turns/s, keeping 10 s of goals cost the curiosity node more
+        # CPU than anything else it did (800 turns: 18.5 turns/s with 10 s, 21.7 with 2 s).
+        # Our client asks for the result as soon as the goal is accepted, before it ends.
         keep = self.get_parameter('result_timeout_s').value
         self._motion_server = ActionServer(
             self, ExecuteMotion, EXECUTE_MOTION_ACTION, self._execute_motion,
@@ -157,7 +161,7 @@ class BridgeNode(Node):
         self.declare_parameter('backend', 'sim', ParameterDescriptor(
             description="robot back-end: 'sim' (the simulated arena) or 'cozmo' (Anki SDK)",
             additional_constraints='one of: ' + ', '.join(BACKENDS), read_only=True))
-        self.declare_parameter('result_timeout_s', 10, ParameterDescriptor(
+        self.declare_parameter('result_timeout_s', 2, ParameterDescriptor(
             description='seconds a finished goal\'s result (its frame) is kept for a client that '
                         'asks late (rclpy keeps it 900 s by default)',
             integer_range=int_range(1, 3600), read_only=True))
