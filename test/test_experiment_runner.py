@@ -82,12 +82,13 @@ def test_short_run_end_to_end(ros_env, tmp_path):
 def test_the_same_seed_gives_the_same_turns_in_separate_runs(ros_env, tmp_path):
     # Through five processes and DDS: a goal run twice by a lost response (ros2/rclpy#1123)
     # or any timing-dependent draw would show here as a differing executed motion or frame.
+    # The second run spins its nodes with rclpy's EventsExecutor (CURIOSITY_EXECUTOR=events).
     from curiosity_bag.bag_reader import RunBag
     turns = []
-    for name in ('first', 'second'):
+    for name, env in (('first', ros_env), ('second', {**ros_env, 'CURIOSITY_EXECUTOR': 'events'})):
         out = tmp_path / name
         out.mkdir()
-        _run(ros_env, out, 40)
+        _run(env, out, 40)
         turns.append([(t.goal.rotation_deg, t.goal.distance_mm, t.executed.rotation_deg,
                        t.executed.distance_mm, list(t.predicted_vector), list(t.observed_vector),
                        t.competence, t.region_id, t.frame_index, t.status)

@@ -7,12 +7,18 @@ wherever the main thread is, and inside a take it becomes a RuntimeError and exi
 (ros/joint_state_publisher#117). A bad parameter stops the node at start-up with exit code 2 and
 one line naming it, never a traceback.
 
+With CURIOSITY_EXECUTOR=events in the environment, a node that would spin on rclpy's
+SingleThreadedExecutor spins on its C++ EventsExecutor (rclpy.experimental) instead: the same
+turns, less CPU per callback (experiment 2, 800 turns: 21.7 -> 24.5 turns/s). Opt-in while rclpy
+calls it experimental.
+
 A node class may define, each optional:
     drain(executor)  runs after the stop request, while the context is still valid (e.g. the
                      bridge lets a running motion abort and its result go out);
     finish()         returns a one-line account for the shutdown line ('' for none).
 """
 
+import os
 import re
 import signal
 import sys
@@ -49,6 +55,10 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
     node = executor = None
     try:
         node = node_class()
+        if executor_class is SingleThreadedExecutor and \
+                os.environ.get('CURIOSITY_EXECUTOR') == 'events':
+            from rclpy.experimental.events_executor import EventsExecutor
+            executor_class = EventsExecutor
         executor = executor_class()
         executor.add_node(node)
         # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
