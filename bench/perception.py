@@ -2,14 +2,19 @@
 """
 Benchmark of the perception back-ends: milliseconds per 320x240 frame on this machine.
 
-    python bench/perception.py [--frames 30] [--threads 1] [--device cpu] [--quick]
-                               [--clip-model DIR] [--dinov2-model DIR] [--sam-checkpoint PTH]
-                               [--yolo-cfg CFG --yolo-weights WEIGHTS]
+    python bench/perception.py [--frames 30] [--threads 1] [--onnx-threads 1] [--device cpu]
+                               [--quick] [--clip-model DIR] [--dinov2-model DIR]
+                               [--sam-checkpoint PTH] [--yolo-cfg CFG --yolo-weights WEIGHTS]
 
 Frames are synthetic arena views (perception.synthetic: scikit-learn's photos pasted on the
 white, reddish arena), half with an object and half empty. Each back-end is timed alone
-(detector: detect(frame); embedder: embed(frame, detection) of one object), then the default
-pipeline end to end. Every line says where its weights came from:
+(detector: detect(frame); embedder: embed(frame, detection) of one object), the default
+pipeline end to end (threshold + efficientnet on ONNX Runtime) against the target of 10 ms a
+frame (median), and then the torch back-ends. Without torch (the light install) these are
+left out, and said so; with it, EfficientNet's torch runtime is timed too and its vectors
+compared with the ONNX runtime's (cosine, max |difference|). Each line gives the wall time
+(median, 90th percentile) and the process's CPU time (median) a call took, and where its
+weights came from:
 
 - real: the checkpoint itself (EfficientNet-Lite0's bundled ImageNet weights, or a path given);
 - architecture: the published architecture (CLIP ViT-B/32, DINOv2-small, SAM ViT-B) with
@@ -21,6 +26,8 @@ pipeline end to end. Every line says where its weights came from:
 """
 
 import argparse
+import importlib.metadata
+import importlib.util
 import os
 import pathlib
 import statistics
@@ -42,7 +49,7 @@ from perception.detection import from_box  # noqa: E402
 from perception.pipeline import Perception, PerceptionConfig  # noqa: E402
 from perception.synthetic import arena_frame  # noqa: E402
 
-TARGET_MS = 40.0
+TARGET_MS = 10.0           # the default pipeline, median over all frames
 
 
 def frames(count, seed=0):
@@ -60,23 +67,42 @@ def frames(count, seed=0):
     return out
 
 
+class Times(list):
+    """Wall times (ms) of the calls, with the process's CPU times (ms) of the same calls."""
+
+    cpu = ()
+
+
 def timed(function, inputs, warm_up=2):
-    """Return the per-call times (ms) of ``function`` over ``inputs``, after a warm-up."""
+    """Return the per-call Times of ``function`` over ``inputs``, after a warm-up."""
     for item in inputs[:warm_up]:
         function(item)
-    times = []
+    times, cpu = Times(), []
     for item in inputs:
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         function(item)
         times.append((time.perf_counter() - start) * 1e3)
+        cpu.append((time.process_time() - start_cpu) * 1e3)
+    times.cpu = cpu
     return times
 
 
 def report(name, times, weights, note=''):
-    """Print one line: median and 90th percentile."""
+    """
+    Print one line: median and 90th percentile of the wall time, median CPU time.
+
+    On a machine shared with other work the wall time grows with the load and the CPU time
+    (all of this process's threads) much less, so both are shown.
+    """
     p90 = float(np.percentile(times, 90))
-    print(f'{name:<34} {statistics.median(times):9.1f} {p90:9.1f}  {len(times):4d}  '
-          f'{weights}{"; " + note if note else ""}', flush=True)
+    cpu = statistics.median(times.cpu) if len(times.cpu) else float('nan')
+    print(f'{name:<34} {statistics.median(times):9.1f} {p90:9.1f} {cpu:7.1f}  '
+          f'{len(times):4d}  {weights}{"; " + note if note else ""}', flush=True)
+
+
+def cosine(a, b):
+    """Return the cosine similarity of two vectors."""
+    return float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)))
 
 
 def architecture_models(folder):
@@ -100,6 +126,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--frames', type=int, default=30)
     parser.add_argument('--threads', type=int, default=1, help='torch threads (node default 1)')
+    parser.add_argument('--onnx-threads', type=int, default=1,
+                        help='ONNX Runtime intra-op threads (node default 1)')
     parser.add_argument('--device', default='cpu')
     parser.add_argument('--quick', action='store_true',
                         help='skip the SAM ViT-B architecture (tens of seconds per frame on CPU)')
@@ -108,16 +136,23 @@ def main():
         parser.add_argument('--' + name, default='')
     args = parser.parse_args()
 
-    import torch
+    import onnxruntime
     from conftest import TINY_SAM, TINY_YOLO_CFG, tiny_yolo_weights
-    torch.set_num_threads(args.threads)
-    print(f'perception bench: {args.frames} synthetic 320x240 frames, torch {torch.__version__} '
-          f'on {args.device}, {torch.get_num_threads()} thread(s), {os.cpu_count()} CPUs, '
-          f'load {os.getloadavg()[0]:.1f}')
-    print(f'{"back-end":<34} {"median ms":>9} {"p90 ms":>9}  {"n":>4}  weights')
+    # torch is imported only once the default pipeline is timed: the node does not import it
+    # for that pipeline, and a process that ran torch models first runs it slower.
+    has_torch = importlib.util.find_spec('torch') is not None
+    torch_note = (f"torch {importlib.metadata.version('torch')}, {args.threads} thread(s)"
+                  if has_torch else 'no torch (its back-ends left out)')
+    print(f'perception bench: {args.frames} synthetic 320x240 frames on {args.device}, '
+          f'onnxruntime {onnxruntime.__version__}, {args.onnx_threads} thread(s); '
+          f'{torch_note}; {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}')
+    print(f'{"back-end":<34} {"median ms":>9} {"p90 ms":>9} {"cpu ms":>7}  {"n":>4}  weights')
     inputs = frames(args.frames)
     objects = [f for i, f in enumerate(inputs) if i % 2 == 0]
     detection = from_box(inputs[0], 100, 80, 210, 160, 1.0)
+
+    def embed_time(embedder):
+        return timed(lambda frame: embedder.embed(frame, detection), inputs)
 
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
@@ -140,6 +175,50 @@ def main():
                f'{yolo.detector.width}x{yolo.detector.height} input, '
                f'{cv2.getNumThreads()} OpenCV thread(s)')
 
+        default = Perception.from_config(PerceptionConfig(onnx_threads=args.onnx_threads,
+                                                          **base))
+        report('embedder efficientnet onnx (1280-d)', embed_time(default.embedder),
+               'real (ImageNet)', f'ONNX Runtime, {args.onnx_threads} thread(s)')
+        report('embedder presence (1-d)', embed_time(threshold.embedder), 'none needed')
+
+        times = timed(default.perceive, inputs)
+        obj_times = Times(t for i, t in enumerate(times) if i % 2 == 0)
+        obj_times.cpu = [t for i, t in enumerate(times.cpu) if i % 2 == 0]
+        report('pipeline threshold+efficientnet', times, 'real',
+               f'all frames; target <= {TARGET_MS:.0f} ms: '
+               + ('met' if statistics.median(times) <= TARGET_MS else 'NOT met'))
+        report('  frames with an object', obj_times, 'real')
+
+        if not has_torch:
+            print(f'{"sam, clip, dinov2, eff. torch":<34} {"-":>9} {"-":>9} {"-":>7}  '
+                  f'{0:4d}  skipped: no torch')
+            return
+        import torch
+        torch.set_num_threads(args.threads)
+
+        eager = Perception.from_config(PerceptionConfig(efficientnet_runtime='torch', **base))
+        report('embedder efficientnet torch', embed_time(eager.embedder), 'real (ImageNet)',
+               f'eager PyTorch, {torch.get_num_threads()} thread(s)')
+        crops = [(f, d) for f in inputs for d in [default.detector.detect(f)] if d is not None]
+        crops.append((inputs[0], detection))
+        pairs = [(default.embedder.embed(f, d), eager.embedder.embed(f, d)) for f, d in crops]
+        cosines = [cosine(a, b) for a, b in pairs]
+        print(f'  onnx vs torch over {len(pairs)} crops: cosine min {min(cosines):.7f}, '
+              f'median {statistics.median(cosines):.7f}; max |difference| '
+              f'{max(float(np.abs(a - b).max()) for a, b in pairs):.2e}', flush=True)
+
+        clip_path, dino_path = (args.clip_model, args.dinov2_model)
+        if not (clip_path and dino_path):
+            made = architecture_models(tmp)
+            clip_path, dino_path = clip_path or made[0], dino_path or made[1]
+        for name, field, path, given in (('clip', 'clip_model', clip_path, args.clip_model),
+                                         ('dinov2', 'dinov2_model', dino_path,
+                                          args.dinov2_model)):
+            embedder = Perception.from_config(PerceptionConfig(
+                embedder=name, **{field: str(path)}, **base)).embedder
+            report(f'embedder {name} ({embedder.dimension}-d)', embed_time(embedder),
+                   'real' if given else 'architecture (' + pathlib.Path(path).name + ')')
+
         from segment_anything.build_sam import _build_sam
         from perception import sam
         sam.ARCHITECTURES['bench_tiny'] = TINY_SAM
@@ -155,33 +234,10 @@ def main():
         for _, path, model_type, kind in cases:
             detector = Perception.from_config(PerceptionConfig(
                 detector='sam', embedder='presence', sam_checkpoint=path,
-                sam_model_type=model_type, sam_points_per_side=args.sam_points, **base)).detector
+                sam_model_type=model_type, sam_points_per_side=args.sam_points,
+                **base)).detector
             report(f'detector sam {model_type}', timed(detector.detect, objects[:2], warm_up=1),
                    kind, f'{args.sam_points}x{args.sam_points} points')
-
-        def embed_time(embedder):
-            return timed(lambda frame: embedder.embed(frame, detection), inputs)
-
-        default = Perception.from_config(PerceptionConfig(**base))
-        report('embedder efficientnet (1280-d)', embed_time(default.embedder), 'real (ImageNet)')
-        clip_path, dino_path = (args.clip_model, args.dinov2_model)
-        if not (clip_path and dino_path):
-            made = architecture_models(tmp)
-            clip_path, dino_path = clip_path or made[0], dino_path or made[1]
-        for name, field, path, given in (('clip', 'clip_model', clip_path, args.clip_model),
-                                         ('dinov2', 'dinov2_model', dino_path, args.dinov2_model)):
-            embedder = Perception.from_config(PerceptionConfig(
-                embedder=name, **{field: str(path)}, **base)).embedder
-            report(f'embedder {name} ({embedder.dimension}-d)', embed_time(embedder),
-                   'real' if given else 'architecture (' + pathlib.Path(path).name + ')')
-        report('embedder presence (1-d)', embed_time(threshold.embedder), 'none needed')
-
-        times = timed(default.perceive, inputs)
-        obj_times = [t for i, t in enumerate(times) if i % 2 == 0]
-        report('pipeline threshold+efficientnet', times, 'real', 'all frames')
-        report('  frames with an object', obj_times, 'real',
-               f'target < {TARGET_MS:.0f} ms: '
-               + ('met' if statistics.median(obj_times) < TARGET_MS else 'NOT met'))
 
 
 if __name__ == '__main__':

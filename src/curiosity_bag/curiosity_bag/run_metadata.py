@@ -51,7 +51,8 @@ ARENA_KEYS = ('arena_source', 'arena_sha256', 'arena_object_in_view_share')
 # What a key missing from an older version reads as.
 OLDER_DEFAULTS = {1: {'messages_version': '1'}}
 JSON_KEYS = ('parameters', 'recorder', 'versions')
-DISTRIBUTIONS = ('rclpy', 'rosbags', 'mcap', 'numpy', 'scipy', 'scikit-learn', 'torch',
+DISTRIBUTIONS = ('rclpy', 'rosbags', 'mcap', 'numpy', 'scipy', 'scikit-learn', 'onnxruntime',
+                 'torch',
                  'opencv-python-headless')
 WORKSPACE_PACKAGES = ('curiosity_msgs', 'curiosity_common', 'curiosity_core', 'curiosity',
                       'curiosity_bag', 'curiosity_report', 'curiosity_bringup', 'cozmo_bridge',

@@ -12,8 +12,8 @@ not give their order; this is ours.
 
 import numpy as np
 
-from perception.embedding import image_tensor, torch_device
-from perception.local_transformers import load_local, preprocessing
+from perception.embedding import image_tensor, require_modules, torch_device
+from perception.local_transformers import check_folder, load_local, preprocessing
 from perception.positional import POSITION_FEATURES, position_features
 
 CLIP_MEAN = (0.48145466, 0.4578275, 0.40821073)
@@ -28,6 +28,8 @@ class ClipEmbedder:
 
     def __init__(self, model_path, device='cpu', parameter='clip_model'):
         """Load a local CLIP checkpoint folder (a full CLIP model or its vision tower)."""
+        check_folder(parameter, model_path)     # a missing folder is named even without torch
+        require_modules("embedder 'clip'", 'torch', 'transformers')
         from transformers import CLIPVisionModelWithProjection
         self.device = torch_device(device)
         self.model = load_local(CLIPVisionModelWithProjection, parameter, model_path,

@@ -9,8 +9,8 @@ token), of the checkpoint's hidden size (384 for dinov2-small).
 
 import numpy as np
 
-from perception.embedding import image_tensor, torch_device
-from perception.local_transformers import load_local, preprocessing
+from perception.embedding import image_tensor, require_modules, torch_device
+from perception.local_transformers import check_folder, load_local, preprocessing
 
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
 IMAGENET_STD = (0.229, 0.224, 0.225)
@@ -24,6 +24,8 @@ class Dinov2Embedder:
 
     def __init__(self, model_path, device='cpu', parameter='dinov2_model'):
         """Load a local DINOv2 checkpoint folder."""
+        check_folder(parameter, model_path)     # a missing folder is named even without torch
+        require_modules("embedder 'dinov2'", 'torch', 'transformers')
         from transformers import Dinov2Model
         self.device = torch_device(device)
         self.model = load_local(Dinov2Model, parameter, model_path, ('dinov2',), self.device)

@@ -25,6 +25,11 @@ def expected_files(model_types):
             f"{' or '.join(WEIGHTS)} [+ {PREPROCESSOR}]")
 
 
+def check_folder(parameter, path):
+    """Raise CheckpointError unless ``path`` is a folder with a config and weights."""
+    require_folder(parameter, path, (CONFIG,), WEIGHTS)
+
+
 def load_local(model_class, parameter, path, model_types, device):
     """Return ``model_class`` loaded from the folder ``path``, in eval mode on ``device``."""
     expected = expected_files(model_types)

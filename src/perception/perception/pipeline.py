@@ -4,7 +4,8 @@ Perception: a frame in, at most one salient object, and its fixed-length sensory
 
 `Perception.from_config` builds the detector and embedder a configuration names (the node's
 parameters); `perceive` runs them. The torch back-ends are imported only when chosen, so
-threshold + presence needs no torch.
+threshold + presence needs no torch, and neither does the default
+threshold + efficientnet (its ONNX runtime); `needs_torch` says which configurations do.
 
 Two options, both off by default so that the paper's presets keep their vectors bit for bit:
 
@@ -32,7 +33,9 @@ from perception.positional import NO_BOX_FEATURES, position_features
 DETECTORS = ('threshold', 'sam', 'yolo')
 EMBEDDERS = ('efficientnet', 'clip', 'dinov2', 'presence')
 NOTHING_SEEN_RULES = ('paper', 'embed_frame')
-CHOICES = (('detector', DETECTORS), ('embedder', EMBEDDERS), ('nothing_seen', NOTHING_SEEN_RULES))
+EFFICIENTNET_RUNTIMES = ('onnx', 'torch')
+CHOICES = (('detector', DETECTORS), ('embedder', EMBEDDERS), ('nothing_seen', NOTHING_SEEN_RULES),
+           ('efficientnet_runtime', EFFICIENTNET_RUNTIMES))
 
 
 @dataclass
@@ -52,6 +55,8 @@ class PerceptionConfig:
     yolo_weights: str = ''
     yolo_confidence: float = 0.25
     efficientnet_weights: str = ''          # empty: the ImageNet weights the package ships
+    efficientnet_runtime: str = 'onnx'      # 'onnx' (ONNX Runtime, no torch) or 'torch'
+    onnx_threads: int = 1                   # ONNX Runtime intra-op threads (0: its default)
     clip_model: str = ''
     dinov2_model: str = ''
     positional_features: bool = False       # append the box's 7 positional features (the "+")
@@ -72,6 +77,12 @@ class Percept:
     detector_name: str
     encoder_name: str
     detection: typing.Any = field(default=None)
+
+
+def needs_torch(config):
+    """Return whether the back-ends ``config`` names run on torch (sam, clip, dinov2, ...)."""
+    return (config.detector == 'sam' or config.embedder in ('clip', 'dinov2')
+            or (config.embedder == 'efficientnet' and config.efficientnet_runtime == 'torch'))
 
 
 def make_detector(config):
@@ -95,7 +106,9 @@ def make_embedder(config):
     """Return the embedder ``config.embedder`` names, loaded."""
     if config.embedder == 'efficientnet':
         from perception.efficientnet import EfficientNetEmbedder
-        return EfficientNetEmbedder(config.efficientnet_weights, config.device)
+        return EfficientNetEmbedder(config.efficientnet_weights, config.device,
+                                    runtime=config.efficientnet_runtime,
+                                    threads=config.onnx_threads)
     if config.embedder == 'clip':
         from perception.clip import ClipEmbedder
         return ClipEmbedder(config.clip_model, config.device)
@@ -143,8 +156,12 @@ class Perception:
             if value not in allowed:
                 raise ValueError(f"parameter '{name}' is '{value}'; expected one of {allowed}")
         check_nothing_seen(config.nothing_seen, config.embedder)   # before loading anything
-        if config.device != 'cpu':
-            from perception.embedding import torch_device
+        if not isinstance(config.onnx_threads, int) or config.onnx_threads < 0:
+            raise ValueError(f"parameter 'onnx_threads' is {config.onnx_threads!r}; expected "
+                             'an integer >= 0')
+        from perception.embedding import check_device, torch_device
+        check_device(config.device)
+        if config.device != 'cpu' and needs_torch(config):
             torch_device(config.device)   # fail before loading anything
         return cls(make_detector(config), make_embedder(config), config.positional_features,
                    config.nothing_seen)

@@ -20,7 +20,7 @@ import numpy as np
 
 from perception.checkpoints import CheckpointError, require_file
 from perception.detection import from_mask
-from perception.embedding import torch_device
+from perception.embedding import require_modules, torch_device
 
 # segment-anything's three published architectures (build_sam.py); tests add a tiny one.
 ARCHITECTURES = {
@@ -70,14 +70,15 @@ class SamDetector:
                  mean_pixel_threshold=MEAN_PIXEL_THRESHOLD, min_area_fraction=0.002,
                  max_area_fraction=0.6):
         """Load a local segment-anything checkpoint of ``model_type`` onto ``device``."""
-        import torch
-        from segment_anything import SamAutomaticMaskGenerator
-        from segment_anything.build_sam import _build_sam
         if model_type not in ARCHITECTURES:
             raise ValueError(f"parameter 'sam_model_type' is '{model_type}'; expected one of "
                              f'{tuple(ARCHITECTURES)}')
-        self.device = torch_device(device)
         require_file('sam_checkpoint', checkpoint, expected(model_type))
+        require_modules("detector 'sam'", 'torch', 'segment_anything')
+        import torch
+        from segment_anything import SamAutomaticMaskGenerator
+        from segment_anything.build_sam import _build_sam
+        self.device = torch_device(device)
         model = _build_sam(**ARCHITECTURES[model_type], checkpoint=None)
         try:
             state = torch.load(checkpoint, map_location='cpu', weights_only=True)

@@ -55,7 +55,12 @@ class ThresholdDetector:
         arena = self.arena_colour(frame)
         # Least-squares brightness scale of each pixel onto the arena colour, bounded.
         scale = np.clip(pixels @ arena / max(float(arena @ arena), 1.0), *BRIGHTNESS_RANGE)
-        distance = np.linalg.norm(pixels - scale[:, None] * arena, axis=1)
+        residual = pixels - scale[:, None] * arena
+        # The Euclidean norm of each row, summed in np.linalg.norm's order (x0² + x1²) + x2²
+        # in float32 so the mask is bit for bit the same, but column by column: a reduction
+        # over rows of 3 values is numpy's slow case (10 ms a frame here, this takes 1).
+        squares = residual * residual
+        distance = np.sqrt(squares[:, 0] + squares[:, 1] + squares[:, 2])
         mask = (distance > self.threshold).astype(np.uint8).reshape(frame.shape[:2])
         mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, self._open)
         return cv2.morphologyEx(mask, cv2.MORPH_CLOSE, self._close)

@@ -5,6 +5,10 @@ Fixtures of the perception tests: tiny models written to disk the way a user's c
 CLIP and DINOv2 come from tiny random configs saved with `save_pretrained`, SAM from
 segment-anything's builder with a tiny encoder saved as a state dict, YOLO from a generated
 darknet .cfg and .weights file. Each back-end then loads them through its normal path.
+
+torch, transformers and segment-anything are an optional install (ros2_ws/requirements.txt,
+group models): the fixtures that need them skip their tests, with the reason, when they are
+absent, and the default pipeline's tests run without them.
 """
 
 import os
@@ -15,6 +19,7 @@ import pytest
 os.environ.setdefault('HF_HUB_OFFLINE', '1')
 os.environ.setdefault('TRANSFORMERS_OFFLINE', '1')
 
+NO_MODELS = 'needs the optional model group (ros2_ws/bootstrap.sh without --without models)'
 TINY_SAM = dict(encoder_embed_dim=16, encoder_depth=1, encoder_num_heads=1,
                 encoder_global_attn_indexes=[0])
 
@@ -22,7 +27,10 @@ TINY_SAM = dict(encoder_embed_dim=16, encoder_depth=1, encoder_num_heads=1,
 @pytest.fixture(scope='session', autouse=True)
 def _one_torch_thread():
     """Keep torch on one thread: the test machine's cores are shared."""
-    import torch
+    try:
+        import torch
+    except ImportError:         # the light install: only the tests that need it skip
+        return
     torch.set_num_threads(1)
     torch.manual_seed(0)
 
@@ -30,6 +38,8 @@ def _one_torch_thread():
 @pytest.fixture(scope='session')
 def models(tmp_path_factory):
     """Return a folder with tiny clip/, clip_vision_only/, dinov2/ checkpoints."""
+    pytest.importorskip('torch', reason=NO_MODELS)
+    pytest.importorskip('transformers', reason=NO_MODELS)
     from transformers import (CLIPVisionConfig, CLIPVisionModel, CLIPVisionModelWithProjection,
                               Dinov2Config, Dinov2Model)
     root = tmp_path_factory.mktemp('models')
@@ -47,6 +57,8 @@ def models(tmp_path_factory):
 @pytest.fixture(scope='session')
 def tiny_sam(tmp_path_factory):
     """Return (model_type, checkpoint path) of a tiny SAM registered in perception.sam."""
+    pytest.importorskip('torch', reason=NO_MODELS)
+    pytest.importorskip('segment_anything', reason=NO_MODELS)
     import torch
     from segment_anything.build_sam import _build_sam
     from perception import sam

@@ -1,6 +1,7 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """The default pipeline (threshold + EfficientNet-Lite0, real weights) on synthetic frames."""
 
+from conftest import NO_MODELS
 import numpy as np
 from perception.checkpoints import CheckpointError
 from perception.pipeline import Perception, PerceptionConfig
@@ -71,13 +72,17 @@ def test_nearby_poses_of_one_object_are_closer_than_another_object(default):
     assert same > different + 0.2, (same, different)
 
 
-def test_wrong_efficientnet_weights_name_the_parameter_path_and_files(tmp_path):
+@pytest.mark.parametrize('runtime', ['onnx', 'torch'])
+def test_wrong_efficientnet_weights_name_the_parameter_path_and_files(tmp_path, runtime):
+    if runtime == 'torch':
+        pytest.importorskip('torch', reason=NO_MODELS)
     bogus = tmp_path / 'lite0.pth'
     bogus.write_bytes(b'not a state dict')
     for path, reason in ((str(tmp_path / 'none.pth'), 'no such file'),
                          (str(bogus), 'could not load it')):
         with pytest.raises(CheckpointError) as error:
-            Perception.from_config(PerceptionConfig(efficientnet_weights=path))
+            Perception.from_config(PerceptionConfig(efficientnet_weights=path,
+                                                    efficientnet_runtime=runtime))
         message = str(error.value)
         assert "'efficientnet_weights'" in message and path in message
         assert reason in message and 'EfficientNet-Lite0 state dict' in message
@@ -94,6 +99,8 @@ def test_presence_embedder_is_one_or_minus_one():
     ('detector', 'ssd', "'detector' is 'ssd'; expected one of"),
     ('embedder', 'resnet', "'embedder' is 'resnet'; expected one of"),
     ('device', 'tpu', "'device' is 'tpu'"),
+    ('efficientnet_runtime', 'tf', "'efficientnet_runtime' is 'tf'; expected one of"),
+    ('onnx_threads', -1, "'onnx_threads' is -1; expected an integer >= 0"),
 ])
 def test_bad_choices_name_the_parameter(field, value, named):
     with pytest.raises(ValueError, match=named):
@@ -101,8 +108,17 @@ def test_bad_choices_name_the_parameter(field, value, named):
 
 
 def test_cuda_without_a_gpu_is_a_clear_error():
-    import torch
+    import onnxruntime
+    if 'CUDAExecutionProvider' in onnxruntime.get_available_providers():
+        pytest.skip('this onnxruntime has a CUDA provider')
+    with pytest.raises(ValueError, match="'device' is 'cuda' but onnxruntime has no CUDA "
+                                         'provider'):
+        Perception.from_config(PerceptionConfig(device='cuda'))
+
+
+def test_cuda_without_a_gpu_is_a_clear_error_for_the_torch_runtime():
+    torch = pytest.importorskip('torch', reason=NO_MODELS)
     if torch.cuda.is_available():
         pytest.skip('this machine has a CUDA device')
     with pytest.raises(ValueError, match="'device' is 'cuda' but torch sees no CUDA device"):
-        Perception.from_config(PerceptionConfig(device='cuda'))
+        Perception.from_config(PerceptionConfig(device='cuda', efficientnet_runtime='torch'))

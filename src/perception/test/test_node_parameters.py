@@ -47,6 +47,9 @@ def _node(*parameters, **kwargs):
     ('nothing_seen:=embed_frame', "parameter 'nothing_seen' is 'embed_frame' but embedder "
                                   "'presence'"),
     ('positional_features:=maybe', 'positional_features'),
+    ('efficientnet_runtime:=tf', "perception: parameter 'efficientnet_runtime' is 'tf'; "
+                                 "expected one of ('onnx', 'torch')"),
+    ('onnx_threads:=-1', 'onnx_threads'),
 ])
 def test_a_bad_value_stops_the_node_with_exit_code_2(parameter, message):
     proc = _node('embedder:=presence', parameter)

@@ -3,6 +3,7 @@
 
 import json
 
+from conftest import NO_MODELS
 import numpy as np
 from perception.checkpoints import CheckpointError
 from perception.clip import ClipEmbedder, position_features
@@ -44,7 +45,9 @@ def test_clip_reads_the_preprocessor_config_when_there_is_one(models, tmp_path, 
 
 def test_a_full_clip_checkpoint_loads_its_vision_tower(tmp_path, scene):
     # What users download (e.g. openai/clip-vit-base-patch32) is a whole CLIPModel folder.
-    from transformers import CLIPConfig, CLIPModel
+    pytest.importorskip('torch', reason=NO_MODELS)
+    transformers = pytest.importorskip('transformers', reason=NO_MODELS)
+    CLIPConfig, CLIPModel = transformers.CLIPConfig, transformers.CLIPModel
     config = CLIPConfig(
         text_config=dict(hidden_size=32, intermediate_size=64, num_hidden_layers=1,
                          num_attention_heads=2, vocab_size=100, max_position_embeddings=16),
