@@ -71,6 +71,7 @@ def test_short_run_end_to_end(ros_env, tmp_path):
     assert 'WAC evaluation' in page and 'No WAC evaluation' not in page
     for name in NODES:
         assert (bag / 'logs' / f'{name}.log').is_file()
+    assert f'logs:   {bag}/logs' in output          # where they end, not where they were
     # The report again, from the bag alone.
     again = subprocess.run(['ros2', 'run', 'curiosity_report', 'report', str(bag),
                             '--out', str(tmp_path / 'again')], env=ros_env, capture_output=True,

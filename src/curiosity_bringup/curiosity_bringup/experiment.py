@@ -265,7 +265,8 @@ class Runner:
                       wac=dict(plan.wac), overrides=dict(plan.overrides),
                       started=time.strftime('%Y-%m-%d %H:%M:%S'), interrupted=False)
         print(f'experiment {plan.preset}, seed {plan.seed}, {plan.turns} turns: run '
-              f'{plan.run_id}, ROS_DOMAIN_ID {self.domain_id}, logs in {plan.logs}/')
+              f'{plan.run_id}, ROS_DOMAIN_ID {self.domain_id}, logs in {plan.logs}/ while it '
+              "runs (then in the bag's logs/)")
         for note in plan.notes:
             print(f'  note: {note}')
         node = self.rclpy.create_node('experiment')
@@ -412,6 +413,7 @@ class Runner:
               + f"; start-up {result.get('startup_s', 'n/a')} s, stop {result['stop_s']} s, "
               f"report {result['report_s']} s; total {result['total_s']} s")
         print(f'  bag:    {bag}')
+        print(f"  logs:   {bag / 'logs'}")
         print(f'  report: {page}')
         seen = result.get('turns_recorded_live', 0)
         if metrics['turns'] < seen:
