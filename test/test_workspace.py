@@ -212,3 +212,21 @@ def test_no_rtps_packet_leaves_the_host(ros_env, tmp_path):
                              text=True).stdout.splitlines()
     assert packets == [], 'DDS traffic left the host:\n' + '\n'.join(packets[:10])
     assert 'listening on any' in err
+
+
+def test_curiosity_without_its_peers_says_which_domain_it_waits_on(ros_env, tmp_path):
+    # The usual mistake by hand: the bridge started in a shell with another ROS_DOMAIN_ID.
+    from procs import stop_processes
+    log = tmp_path / 'curiosity.log'
+    with log.open('w') as out:
+        proc = subprocess.Popen(['ros2', 'run', 'curiosity', 'curiosity', '--ros-args', '-p',
+                                 'turns:=5'], env=ros_env, stdout=out, stderr=subprocess.STDOUT,
+                                cwd=tmp_path)
+    try:
+        domain = ros_env['ROS_DOMAIN_ID']
+        assert _wait_for(log, rf'waiting for the bridge action /cozmo/execute_motion on '
+                              rf'ROS_DOMAIN_ID {domain} \(discovery range LOCALHOST\): is that '
+                              r'node started, in a shell with the same ROS_DOMAIN_ID\?', 60), \
+            log.read_text()
+    finally:
+        assert stop_processes([proc]) == [0], log.read_text()

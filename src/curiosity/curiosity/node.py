@@ -21,6 +21,7 @@ completes, so callbacks (the pose, action and service responses) are never block
 
 import gc
 import json
+import os
 import threading
 import time
 
@@ -239,7 +240,11 @@ class CuriosityNode(Node):
                 if self._stop.wait(0.5):
                     return False
                 if waited % 10.0 == 0.0:
-                    self.get_logger().info(f'waiting for {what}')
+                    scope = os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE') or 'default'
+                    self.get_logger().info(
+                        f'waiting for {what} on ROS_DOMAIN_ID {self.context.get_domain_id()} '
+                        f'(discovery range {scope}): is that node started, in a shell with '
+                        'the same ROS_DOMAIN_ID?')
                 waited += 0.5
         self.get_logger().info(f'{EXECUTE_MOTION_ACTION} and {PERCEIVE_SERVICE} are up: '
                                'starting the loop')
