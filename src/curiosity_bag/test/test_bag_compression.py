@@ -16,14 +16,15 @@ import subprocess
 import sys
 import zlib
 
+from bag_files import chunk_records, chunks, turn_indices
 from curiosity_bag.bag_layout import bag_topics
 from curiosity_bag.bag_reader import RunBag
-from curiosity_bag.bag_writer import BagWriter, CHUNK_CRC_OFFSET, STAGING, zstd
+from curiosity_bag.bag_writer import BagWriter, CHUNK_CRC_OFFSET, STAGING
 from curiosity_bag.recovery import reindex, Scan
 from curiosity_bag.synthetic import frame_cdr, info, STORE, turn_cdr
 from curiosity_common.topics import FRAME_TOPIC, TURN_TOPIC
 from mcap.reader import make_reader
-from mcap.records import Chunk, Message, Metadata
+from mcap.records import Message, Metadata
 from mcap.stream_reader import StreamReader
 import numpy as np
 import pytest
@@ -54,23 +55,6 @@ def write_turns(path, turns, compression='zstd', split_turns=10, close=True, see
     return writer
 
 
-def chunks(path):
-    with open(path, 'rb') as handle:
-        return [r for r in StreamReader(handle, emit_chunks=True).records
-                if isinstance(r, Chunk)]
-
-
-def records(chunk):
-    return zstd.decompress(chunk.data) if chunk.compression == 'zstd' else chunk.data
-
-
-def turn_indices(path):
-    with Reader(path) as reader:
-        wanted = [c for c in reader.connections if c.topic == TURN_TOPIC]
-        return [STORE.deserialize_cdr(data, c.msgtype).index
-                for c, _, data in reader.messages(connections=wanted)]
-
-
 def test_zstd_is_the_default_and_each_chunk_holds_one_message_with_its_crc(tmp_path):
     bag = tmp_path / 'run'
     write_turns(bag, 12)
@@ -79,7 +63,7 @@ def test_zstd_is_the_default_and_each_chunk_holds_one_message_with_its_crc(tmp_p
     for path in files:
         found = chunks(path)
         assert found and {c.compression for c in found} == {'zstd'}
-        assert all(c.uncompressed_crc == zlib.crc32(records(c)) != 0 for c in found)
+        assert all(c.uncompressed_crc == zlib.crc32(chunk_records(c)) != 0 for c in found)
         assert all(c.message_start_time == c.message_end_time for c in found)
         assert all(len(c.data) < c.uncompressed_size for c in found)
 
@@ -149,7 +133,7 @@ def test_a_message_over_the_chunk_limit_gets_its_crc_too(tmp_path):
     writer.close()
     found = chunks(bag / 'run_0.mcap')
     assert len(found) == 2 and found[0].uncompressed_size > 2**20
-    assert all(c.uncompressed_crc == zlib.crc32(records(c)) != 0 for c in found)
+    assert all(c.uncompressed_crc == zlib.crc32(chunk_records(c)) != 0 for c in found)
     assert turn_indices(bag) == [0]
 
 
@@ -163,7 +147,7 @@ def test_reindex_rewrites_a_file_as_it_was_written(tmp_path, compression):
     assert turn_indices(bag) == list(range(15)) and not (bag / STAGING).exists()
     rewritten = chunks(bag / 'run_1.mcap')
     assert {c.compression for c in rewritten} == {compression}
-    assert all(c.uncompressed_crc == zlib.crc32(records(c)) != 0 for c in rewritten)
+    assert all(c.uncompressed_crc == zlib.crc32(chunk_records(c)) != 0 for c in rewritten)
     assert len(rewritten) == 10                                          # one message a chunk
 
 

@@ -5,27 +5,15 @@ import functools
 import struct
 import zlib
 
+from bag_files import chunk_records, chunks
 from curiosity_bag import synthetic
 from curiosity_bag.bag_reader import RunBag
 from curiosity_bag.bag_writer import BagWriter, zstd
 from curiosity_bag.errors import BagError
 from curiosity_bag.recovery import BACKUP, reindex
-from mcap.records import Chunk
-from mcap.stream_reader import StreamReader
 import pytest
 
 TURNS = 30
-
-
-def _chunks(path):
-    with open(path, 'rb') as handle:
-        return [r for r in StreamReader(handle, emit_chunks=True).records
-                if isinstance(r, Chunk)]
-
-
-def _records(chunk):
-    """Return the uncompressed records of a chunk."""
-    return zstd.decompress(chunk.data) if chunk.compression == 'zstd' else chunk.data
 
 
 def _turn_chunk_offset(path, turn):
@@ -78,17 +66,17 @@ def bag(tmp_path, request, monkeypatch):
     return path
 
 
-def test_every_chunk_carries_the_crc_of_its_records(bag, request):
-    chunks = _chunks(next(bag.glob('*.mcap')))
+def test_every_chunk_carries_the_crc_of_itschunk_records(bag, request):
+    found = chunks(next(bag.glob('*.mcap')))
     compression = '' if request.node.callspec.id == 'plain' else 'zstd'
-    assert chunks and all(c.compression == compression for c in chunks)
-    assert all(c.uncompressed_crc == zlib.crc32(_records(c)) != 0 for c in chunks)
+    assert chunks and all(c.compression == compression for c in found)
+    assert all(c.uncompressed_crc == zlib.crc32(chunk_records(c)) != 0 for c in found)
 
 
 def test_a_changed_byte_in_a_turn_is_found_and_named_never_used(bag):
     path = next(bag.glob('*.mcap'))
     data = bytearray(path.read_bytes())
-    compression = _chunks(path)[0].compression
+    compression = chunks(path)[0].compression
     _change_a_value(data, _turn_chunk_offset(path, 17), compression)
     path.write_bytes(bytes(data))
     with pytest.raises(BagError, match='checksum'):
@@ -97,7 +85,7 @@ def test_a_changed_byte_in_a_turn_is_found_and_named_never_used(bag):
     assert 'left out a /curiosity/turn message' in report and '(turn 17)' in report, report
     assert (bag / BACKUP / path.name).read_bytes() == bytes(data)     # the original is kept
     assert [t.index for t in RunBag(bag).turns()] == [i for i in range(TURNS) if i != 17]
-    assert {c.compression for c in _chunks(path)} == {compression}    # rewritten as it was
+    assert {c.compression for c in chunks(path)} == {compression}    # rewritten as it was
 
 
 def test_a_chunk_that_no_longer_decompresses_is_named_and_left_out(tmp_path, monkeypatch):

@@ -5,6 +5,7 @@ import multiprocessing
 import os
 import signal
 
+from bag_files import turn_indices
 from curiosity_bag.bag_layout import bag_topics
 from curiosity_bag.bag_reader import RunBag
 from curiosity_bag.bag_writer import BagWriter, STAGING
@@ -40,13 +41,6 @@ def test_a_late_frame_stays_with_its_turn_and_a_later_turn_opens_the_next_file(t
             topics = [channel.topic for _, channel, _ in make_reader(handle).iter_messages()]
         expected = [TURN_TOPIC, TREE_TOPIC, FRAME_TOPIC] * (1 if number == 2 else 2)
         assert topics == expected + ([GROUND_TRUTH_TOPIC] if number == 2 else []), topics
-
-
-def turn_indices(path):
-    with Reader(path) as reader:
-        connections = [c for c in reader.connections if c.topic == TURN_TOPIC]
-        return [STORE.deserialize_cdr(data, c.msgtype).index
-                for c, _, data in reader.messages(connections=connections)]
 
 
 def test_a_split_bag_reads_back_with_rosbags_and_mcap(tmp_path):
