@@ -62,9 +62,17 @@ def test_send_goal_prints_the_goal_the_result_and_the_status(server):
                           '  distance_mm: 40.0\n'), out
     assert re.search(r'^Goal accepted with ID: [0-9a-f]{32}$', out, re.MULTILINE), out
     assert 'Feedback:' not in out
-    assert 'Result:\n    error_code: 0\n' in out
+    assert 'Result:\n    error_code: 0 (ERROR_NONE)\n' in out
     assert 'executed:\n  rotation_deg: 30.0\n  distance_mm: 40.0\n' in out
+    # The frame in the result is one line, not 230,400 (ours; --full-arrays prints them all).
+    assert "  data: '<sequence type: uint8, length: 230400>'\n" in out, out
+    assert len(out.splitlines()) < 60, len(out.splitlines())
     assert out.rstrip().endswith('Goal finished with status: SUCCEEDED'), out
+    full = ros2('action', 'send_goal', ACTION, TYPE, '{command: {rotation_deg: 30.0}}',
+                '--full-arrays')
+    assert full.returncode == 0, full.stderr
+    assert 'Result:\n    error_code: 0\n' in full.stdout
+    assert full.stdout.count('  - 0\n') == 230400
 
 
 def test_send_goal_with_feedback_echoes_each_feedback(server):
@@ -73,8 +81,8 @@ def test_send_goal_with_feedback_echoes_each_feedback(server):
     assert result.returncode == 0, result.stderr
     out = result.stdout
     assert out.count('Feedback:\n    phase: ') == 3, out
-    for phase in (1, 2, 3):
-        assert f'Feedback:\n    phase: {phase}\nrotated_deg: -45.0\n' in out, out
+    for phase, name in ((1, 'TURNING'), (2, 'DRIVING'), (3, 'CAPTURING')):
+        assert f'Feedback:\n    phase: {phase} (PHASE_{name})\nrotated_deg: -45.0\n' in out, out
     assert out.index('Feedback:') < out.index('Result:')
     assert 'Goal finished with status: SUCCEEDED' in out
 

@@ -76,6 +76,10 @@ def main(argv=None):
         goal_handle.succeed()
         result.error_code = ExecuteMotion.Result.ERROR_NONE
         result.executed = command
+        # A camera frame, as the bridge's result carries (230,400 bytes).
+        result.frame.height, result.frame.width, result.frame.encoding = 240, 320, 'rgb8'
+        result.frame.step = 960
+        result.frame.data = bytes(240 * 960)
         return result
 
     server = ActionServer(node, ExecuteMotion, args.action, execute_callback=execute,

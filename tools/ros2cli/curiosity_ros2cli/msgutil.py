@@ -102,6 +102,41 @@ def message_to_dict(msg, truncate_length=None, no_arr=False, no_str=False):
             for name, slot_type, value in _field_items(msg)}
 
 
+def readable_dict(msg, longest=64):
+    """
+    Convert a message for a person at a terminal (ours; upstream prints every element).
+
+    An array of more than ``longest`` elements is shown as its type and length (a camera frame
+    is 230,400 numbers), and an integer field with constants of its name (``phase`` and
+    PHASE_*, ``error_code`` and ERROR_*) shows the constant's name beside the number.
+    """
+    out = {}
+    for name, slot_type, value in _field_items(msg):
+        if isinstance(value, (tuple, list, array.array, numpy.ndarray, bytes)) \
+                and len(value) > longest:
+            out[name] = _abbreviate_array(value, slot_type)
+        elif hasattr(value, 'get_fields_and_field_types'):
+            out[name] = readable_dict(value, longest)
+        else:
+            out[name] = convert_value(value, slot_type)
+            constant = _constant_name(msg, name, out[name])
+            if constant:
+                out[name] = f'{out[name]} ({constant})'
+    return out
+
+
+def _constant_name(msg, field, value):
+    """Return the name of msg's constant for field's value, or ''."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        return ''
+    for prefix in (field.upper() + '_', field.split('_')[0].upper() + '_'):
+        names = [n for n in dir(type(msg)) if n.startswith(prefix) and n.isupper()
+                 and getattr(type(msg), n) == value]
+        if names:
+            return names[0]
+    return ''
+
+
 def to_yaml(data, flow_style=False):
     """Dump plain data as YAML the way rosidl_runtime_py's message_to_yaml does."""
     return yaml.dump(data, allow_unicode=True, width=sys.maxsize, default_flow_style=flow_style,

@@ -72,6 +72,12 @@ def add_command(commands):
                              'the goal and to a cancel request (default: 30; the real ros2 '
                              'waits for ever). The result itself is awaited for as long as '
                              'the goal runs')
+    parser.add_argument('--full-arrays', action='store_true',
+                        help='Print feedback and result as the real ros2 does: every element '
+                             'of every array, constants as bare numbers (by default arrays of '
+                             'more than 64 elements show their type and length, and a field '
+                             "with constants of its name, e.g. phase, shows the constant's "
+                             'name)')
     parser.set_defaults(func=_send_goal)
 
 
@@ -147,8 +153,15 @@ def _spin_until(node, future, interrupted=(), timeout=None):
     return True
 
 
-def _print_feedback(feedback):
-    print(f'Feedback:\n    {msgutil.message_to_yaml(feedback.feedback)}')
+def _show(msg, full):
+    # Ours: long arrays and constants readable unless --full-arrays (upstream prints as is).
+    if full:
+        return msgutil.message_to_yaml(msg)
+    return msgutil.to_yaml(msgutil.readable_dict(msg))
+
+
+def _print_feedback(feedback, full=False):
+    print(f'Feedback:\n    {_show(feedback.feedback, full)}')
 
 
 def _failure(future, what):
@@ -198,8 +211,8 @@ def _run_goal(node, args, action_class, goal, interrupted):
             time.sleep(0.05)
 
         print(f'Sending goal:\n     {msgutil.message_to_yaml(goal)}')
-        goal_future = client.send_goal_async(
-            goal, feedback_callback=_print_feedback if args.feedback else None)
+        goal_future = client.send_goal_async(goal, feedback_callback=(
+            (lambda f: _print_feedback(f, args.full_arrays)) if args.feedback else None))
         # Even after Ctrl-C, wait for the answer: an accepted goal is then canceled.
         if not _spin_until(node, goal_future, timeout=args.timeout):
             return f"no answer to the goal from '{name}' within {args.timeout:g} s"
@@ -219,7 +232,7 @@ def _run_goal(node, args, action_class, goal, interrupted):
         if problem:
             return problem
         result = result_future.result()
-        print(f'Result:\n    {msgutil.message_to_yaml(result.result)}')
+        print(f'Result:\n    {_show(result.result, args.full_arrays)}')
         status = STATUS_NAMES.get(result.status, f'UNKNOWN ({result.status})')
         print(f'Goal finished with status: {status}')
         return 0
