@@ -44,9 +44,10 @@ from curiosity_bag.bag_writer import BagWriter  # noqa: E402
 from curiosity_bag.run_metadata import encode_run_info  # noqa: E402
 from curiosity_common.topics import (FRAME_TOPIC, GROUND_TRUTH_TOPIC,  # noqa: E402
                                      OBSERVATION_TOPIC, TREE_TOPIC, TURN_TOPIC)
+from curiosity_common.tree_updates import region_dict  # noqa: E402
 from curiosity_core.agent import CuriosityAgent  # noqa: E402
 from curiosity_core.presets import preset_config  # noqa: E402
-from curiosity_core.replay import region_dict, ReplayChecker  # noqa: E402
+from curiosity_core.replay import ReplayChecker  # noqa: E402
 from curiosity_core.resume import rederive  # noqa: E402
 
 STORE = curiosity_typestore()

@@ -10,6 +10,7 @@ and a resumed run goes on as the uninterrupted one.
 """
 
 import base64
+import copy
 import json
 import pathlib
 import re
@@ -154,7 +155,7 @@ def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
     last = run.trees()[-1]
     assert last.turn_index == 299
     # The tree after every turn comes back from the bag, and equals every recorded snapshot.
-    states = [(turn, [dict(r) for r in regions]) for turn, regions in run.tree_states()]
+    states = [(turn, copy.deepcopy(regions)) for turn, regions in run.tree_states()]
     assert [turn for turn, _ in states] == [0] + list(range(300))
     from curiosity_common.tree_updates import region_dict
     by_points = {regions[0]['point_count']: regions for _, regions in states}
@@ -270,8 +271,9 @@ def test_a_resumed_run_goes_on_as_the_uninterrupted_run(ros_env, tmp_path):
             heard.apply_snapshot(message.turn_index, message.regions)
         elif kind == 'update' and heard.ready:
             heard.apply_update(message.turn_index, message.base_point_count, message.regions)
-        whole_trees[heard.point_count] = [dict(r) for r in heard.regions()]
-    resumed_trees = {regions[0]['point_count']: regions for _, regions in run.tree_states()}
+        whole_trees[heard.point_count] = copy.deepcopy(heard.regions())
+    resumed_trees = {regions[0]['point_count']: copy.deepcopy(regions)
+                     for _, regions in run.tree_states()}
     shared = max(set(whole_trees) & set(resumed_trees))
     assert shared >= 29 and resumed_trees[shared] == whole_trees[shared]
     refused = subprocess.run(['ros2', 'run', 'curiosity', 'curiosity', '--ros-args', '-p',

@@ -115,10 +115,10 @@ class RunBag:
 
         The first snapshot, then each update (or, in a bag of format 2, each snapshot) applied
         in turn order (curiosity_common.tree_updates.tree_states): the regions equal the
-        snapshot the node would have published then. The list is the reader's own state: copy
-        what you keep past the next step. An update that does not follow on (a message lost to
-        a crash or left out by reindex) is named in ``problems`` (a list) and the next
-        snapshot resynchronises.
+        snapshot the node would have published then. The list is the reader's own state,
+        changed in place by the next step: deep-copy what you keep. An update that does not
+        follow on (a message lost to a crash or left out by reindex) is named in ``problems``
+        (a list) and the next snapshot resynchronises.
         """
         snapshots, updates = [], []
         for topic, _, message in self.messages({TREE_TOPIC, TREE_UPDATE_TOPIC}):

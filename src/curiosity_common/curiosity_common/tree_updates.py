@@ -96,29 +96,45 @@ class TreeState:
             raise TreeUpdateError(f'update of turn {turn_index} applies to a tree of '
                                   f'{base_point_count} points; the tree held has {held} (turn '
                                   f'{self.turn_index}): updates are missing in between')
-        merged = {}
+        # Check everything first, then change the tree: a refused update leaves it as it was.
+        created = set()
         for record in records:
-            old = self.regions_by_id.get(record['id'], merged.get(record['id']))
-            points = list(record['point_turn_indices'])
-            if old is not None:
-                points = old['point_turn_indices'] + points
+            old = self.regions_by_id.get(record['id'])
             parent = record['parent_id']
-            if parent != -1 and parent not in self.regions_by_id and parent not in merged:
+            if parent != -1 and parent not in self.regions_by_id and parent not in created:
                 raise TreeUpdateError(f"update of turn {turn_index}: region {record['id']}'s "
                                       f'parent {parent} is unknown')
-            if len(points) != record['point_count']:
+            held_points = 0 if old is None else len(old['point_turn_indices'])
+            points = held_points + len(record['point_turn_indices'])
+            if points != record['point_count']:
                 raise TreeUpdateError(f"update of turn {turn_index}: region {record['id']} "
-                                      f"would hold {len(points)} points but says "
+                                      f"would hold {points} points but says "
                                       f"{record['point_count']}")
-            merged[record['id']] = dict(record, point_turn_indices=points)
-        self.regions_by_id.update(merged)
+            if old is None:
+                created.add(record['id'])
+        # The points are appended in place: copying the root's list (every point) at every
+        # turn would make an update cost O(run) instead of O(depth).
+        for record in records:
+            old = self.regions_by_id.get(record['id'])
+            if old is None:
+                self.regions_by_id[record['id']] = dict(
+                    record, point_turn_indices=list(record['point_turn_indices']))
+            else:
+                points = old['point_turn_indices']
+                points.extend(record['point_turn_indices'])
+                old.update(record, point_turn_indices=points)
         self.turn_index = max(self.turn_index, int(turn_index))
-        if merged:
+        if records:
             self.changes += 1
         return True
 
     def regions(self):
-        """Return every region dict by id (root first), as a snapshot lists them."""
+        """
+        Return every region dict by id (root first), as a snapshot lists them.
+
+        The dicts and their lists are the state's own, changed in place by the next update:
+        deep-copy (copy.deepcopy) what you keep.
+        """
         return [self.regions_by_id[i] for i in sorted(self.regions_by_id)]
 
 
@@ -131,7 +147,8 @@ def tree_states(snapshots, updates, problems=None):
     From the earliest snapshot, the updates are applied in turn order; where one does not
     follow on (a message lost), the next snapshot past it resynchronises and the fault goes to
     ``problems``. Without updates (a bag that recorded a snapshot every turn) the snapshots
-    themselves come in turn order. The regions are the state's own: copy what you keep.
+    themselves come in turn order. The regions are the state's own, changed in place by the
+    next step: deep-copy what you keep.
     """
     snapshots = sorted(snapshots, key=lambda t: (int(t.turn_index), _root_count(t.regions)))
     if not snapshots:

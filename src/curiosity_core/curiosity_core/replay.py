@@ -13,7 +13,6 @@ are learned, as in the live loop.
 
 from dataclasses import dataclass, field
 
-from curiosity_common.tree_updates import region_dict  # noqa: F401 - re-exported
 from curiosity_core.agent import CuriosityAgent, InvalidObservation
 from curiosity_core.interest_tree import diff_regions
 

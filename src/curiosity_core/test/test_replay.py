@@ -8,13 +8,15 @@ from curiosity_core.replay import ReplayChecker
 import numpy as np
 
 
-def _recording(turns=120, fail_every=9):
+def _recording(turns=120, fail_every=9, updates=None):
+    """Return (config, turn and snapshot messages); each turn's update goes to ``updates``."""
     config = preset_config('experiment2')
     agent = CuriosityAgent(config, 5)
     rng = np.random.default_rng(0)
     prototype = rng.normal(size=8)
     messages = [('tree', 0, agent.regions())]
     for t in range(turns):
+        mark = agent.tree_mark()
         proposal = agent.propose()
         if t % fail_every == fail_every - 1:
             messages.append(('turn', t, False, proposal.goal, [], [], 0.0))
@@ -26,6 +28,8 @@ def _recording(turns=120, fail_every=9):
             messages.append(('turn', t, True, proposal.goal, outcome.prediction, observed,
                              outcome.competence))
         messages.append(('tree', t, agent.regions()))
+        if updates is not None:
+            updates.append(('update', t, mark[1], agent.regions_since(mark)))
     return config, messages
 
 
@@ -93,24 +97,9 @@ def test_a_refused_corrupt_copy_does_not_shadow_the_real_turn():
 
 def _recording_with_updates(turns=120, fail_every=9):
     """Return (config, turn messages, update messages) of a run that publishes updates."""
-    config = preset_config('experiment2')
-    agent = CuriosityAgent(config, 5)
-    rng = np.random.default_rng(0)
-    prototype = rng.normal(size=8)
-    turns_out, updates = [], []
-    for t in range(turns):
-        mark = agent.tree_mark()
-        proposal = agent.propose()
-        if t % fail_every == fail_every - 1:
-            turns_out.append(('turn', t, False, proposal.goal, [], [], 0.0))
-        else:
-            seen = abs(proposal.goal[0] - 55) < 40
-            observed = (prototype + rng.normal(0, .1, 8) if seen else -np.ones(8))
-            outcome = agent.observe(proposal, observed.astype(np.float32))
-            turns_out.append(('turn', t, True, proposal.goal, outcome.prediction,
-                              observed.astype(np.float32), outcome.competence))
-        updates.append(('update', t, mark[1], agent.regions_since(mark)))
-    return config, turns_out, updates
+    updates = []
+    config, messages = _recording(turns, fail_every, updates)
+    return config, [m for m in messages if m[0] == 'turn'], updates
 
 
 def test_replay_checks_every_update_whatever_the_order():

@@ -1,6 +1,7 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """The tree rebuilt from a snapshot and per-turn updates equals the full tree at every turn."""
 
+import copy
 from types import SimpleNamespace
 
 from curiosity_common.tree_updates import (is_snapshot_turn, tree_states, TreeState,
@@ -94,13 +95,14 @@ def test_tree_states_from_messages_in_any_order_and_across_a_lost_update():
     for shuffled_snapshots, shuffled_updates in ((snapshots, messages),
                                                  (rng.permutation(snapshots).tolist(),
                                                   rng.permutation(messages).tolist())):
-        states = [(t, list(r)) for t, r in tree_states(shuffled_snapshots, shuffled_updates)]
+        states = [(t, copy.deepcopy(r))
+                  for t, r in tree_states(shuffled_snapshots, shuffled_updates)]
         assert [t for t, _ in states] == [0] + list(range(80))
         assert states[0][1] == initial
         assert all(regions == full[t] for t, regions in states[1:])
     problems = []
     lost = messages[:40] + messages[41:]                  # turn 40's update never recorded
-    states = dict((t, list(r)) for t, r in tree_states(snapshots, lost, problems))
+    states = {t: copy.deepcopy(r) for t, r in tree_states(snapshots, lost, problems)}
     assert 'updates are missing' in problems[0]
     assert 40 not in states and 62 not in states and states[63] == full[63]
     assert states[79] == full[79]
