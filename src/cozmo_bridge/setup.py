@@ -29,5 +29,9 @@ setup(
             'bridge = cozmo_bridge.node:main',
             'render_arena = cozmo_bridge.render_arena:main',
         ],
+        # What a motor command sees in a layout: the report's arena areas (its view_areas).
+        'curiosity.arena_views': [
+            'sim = cozmo_bridge.sim.chance:layout_view',
+        ],
     },
 )

@@ -2,6 +2,7 @@
 """The shipped arenas, the chance level computed from an arena, and the bridge's /cozmo/arena."""
 
 import hashlib
+from importlib import metadata
 import math
 import os
 import subprocess
@@ -14,7 +15,7 @@ from cozmo_bridge.arena_info import arena_fields
 from cozmo_bridge.render_arena import main as render_main
 from cozmo_bridge.sim.backend import SimBackend
 from cozmo_bridge.sim.camera import Renderer
-from cozmo_bridge.sim.chance import chance_level, grid_values
+from cozmo_bridge.sim.chance import chance_level, grid_values, layout_view
 from cozmo_bridge.sim.layout import load_layout, parse_layout, read_layout
 from cozmo_bridge.sim.pose import Pose
 import numpy as np
@@ -89,6 +90,20 @@ def test_a_refused_drive_sees_nothing():
     chance = chance_level(layout, rotation_step_deg=180, distance_step_mm=40)
     assert (chance.commands, chance.refused) == (8, 4)
     assert chance.object_in_view_share == 0.25
+
+
+def test_the_report_finds_what_a_command_sees_in_a_layout():
+    # The curiosity.arena_views entry point: the report's arena areas (curiosity_report).
+    (entry,) = [e for e in metadata.entry_points(group='curiosity.arena_views')
+                if e.name == 'sim']
+    assert entry.load() is layout_view
+    view = layout_view(ONE_OBJECT, 'one.yaml')
+    names, areas = view(45.0, 40.0)
+    assert names == ['blocks'] and areas[0] > 0.002
+    assert view(-135.0, -40.0) == ([], [])
+    assert layout_view(SMALL, 'small.yaml')(90.0, 60.0) is None       # the drive is refused
+    with pytest.raises(ValueError, match='objects'):
+        layout_view('objects: 3\n', 'bad.yaml')
 
 
 def test_the_cheap_ground_truth_is_the_renders():

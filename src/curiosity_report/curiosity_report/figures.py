@@ -4,12 +4,15 @@ The report's figures, as PNG files.
 
 matplotlib's object API on the Agg canvas: no pyplot, no display, no global state. Each run
 figure draws one metrics.RunAnalysis and computes nothing of its own, so it shows what the
-metrics table counted.
+metrics table counted; the one exception is the polar plot's arena areas (view_areas: from the
+bag's layout, which no metric counts).
 
 - grid: the motor space (rotation x distance), the leaves of the last interest tree coloured by
-  learning progress and numbered with their category id, the sampled goals as dots;
-- polar: goals by rotation (angle) and distance (radius), darker = more recent, the areas where
-  an object is in view shaded from the ground truth;
+  learning progress and numbered with their category id (numbers placed clear of each other),
+  the sampled goals as dots;
+- polar: goals by rotation (angle) and distance (radius, the lowest distance at a ring around
+  an empty centre), darker = more recent (a colour bar), over the areas where each object is
+  in view: the arena's own, else the run's estimate from its turns (view_areas);
 - progress: the learning progress of each turn's leaf, and the number of categories, over turns;
 - object share: the share of recent turns that saw an object, against chance;
 - arena: the arena from above (walls, objects facing their way, the robot at the centre);
@@ -26,9 +29,14 @@ import cv2
 from matplotlib import cm, colors, font_manager
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrow, Patch, Rectangle
+from matplotlib.transforms import Bbox
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
+from scipy.ndimage import gaussian_filter
+
+from .view_areas import view_areas
 
 OBJECT_COLOURS = ('#f4a259', '#8cb3d9', '#9bc59d', '#d291bc', '#e3d26f', '#a0a0a0')
 DPI = 110
@@ -48,7 +56,20 @@ def object_colours(labels):
 
 def grid_plot(analysis, path):
     """Draw the grid plot of a run's analysis into path; return path."""
-    fig = Figure(figsize=(9.0, 5.2), layout='constrained')
+    return _save(grid_figure(analysis), path)
+
+
+def grid_figure(analysis):
+    """
+    Return the grid plot's Figure (on an Agg canvas, laid out, its leaves numbered).
+
+    Each leaf's number sits inside its cell, at the largest size (7, 6, 5 pt) and the first
+    corner where it fits clear of the other numbers and the legend; a leaf too thin for any
+    gets its number beside it, on a leader line, where that is clear. A leaf left without one
+    (no room at all) is named under the plot.
+    """
+    fig = Figure(figsize=(9.0, 5.2), dpi=DPI, layout='constrained')
+    FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     (r0, r1), (d0, d1) = analysis.bounds
     rows = analysis.leaves
@@ -60,11 +81,6 @@ def grid_plot(analysis, path):
         (x0, y0), (x1, y1) = leaf['lower_bounds'], leaf['upper_bounds']
         ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor=cmap(norm(
             leaf['learning_progress'])), edgecolor='white', linewidth=1.4, zorder=1))
-        size = 7 if (x1 - x0) > 25 and (y1 - y0) > 12 else (5.5 if (x1 - x0) > 6 else 4)
-        ax.text(x1 - 1.5, y0 + 1.5, str(leaf['category_id']), ha='right', va='bottom',
-                fontsize=size, color='white', zorder=3,
-                bbox=dict(boxstyle='round,pad=0.12', facecolor='black', alpha=0.45,
-                          linewidth=0))
     ok = analysis.ok
     seen = [t for t in ok if labels.get(t.index) not in (None, NONE)]
     blank = [t for t in ok if labels.get(t.index) in (None, NONE)]
@@ -88,9 +104,125 @@ def grid_plot(analysis, path):
                  f'{len(analysis.run.turns)} turns')
     bar = fig.colorbar(cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, pad=0.01)
     bar.set_label('learning progress of the leaf')
-    if ok or failed:
-        ax.legend(loc='upper left', fontsize=7, framealpha=0.85)
-    return _save(fig, path)
+    legend = ax.legend(loc='upper left', fontsize=7, framealpha=0.85) if ok or failed else None
+    # Numbers are placed by their drawn size: the layout must be final first. A note under the
+    # axes (unnumbered leaves) is a figure text, which the fixed layout leaves where it is.
+    fig.draw_without_rendering()
+    fig.set_layout_engine('none')
+    unnumbered = _number_leaves(fig, ax, rows, [legend] if legend else [])
+    if unnumbered:
+        fig.text(0.01, 0.005, 'no room to number categories '
+                 + ', '.join(str(c) for c in unnumbered), fontsize=7, color='#555555',
+                 va='bottom')
+    return fig
+
+
+LEAF_LABEL_GID = 'leaf-number'
+LEAF_LABEL_SIZES = (7.0, 6.0, 5.0)      # pt, tried in turn inside the cell
+LEADER_SIZE = 5.5                       # pt of a number beside its cell
+LEADER_REACH_PX = (24, 36, 50, 66)      # how far from its cell a number may go
+INSET_PX = 1.5                          # gap between a number's box and its cell's edge
+LABEL_PAD = 0.12                        # the number's rounded box: pad, in font sizes
+
+
+class _Boxes:
+    """The label boxes placed so far, and what a label of each size measures (px)."""
+
+    def __init__(self, ax, renderer, obstacles):
+        self.ax, self.renderer = ax, renderer
+        self.taken = [o.get_window_extent(renderer) for o in obstacles]
+        self._sizes = {}
+
+    def size(self, text, fontsize):
+        """Return (width, height) of a number's box, padding included (measured once)."""
+        key = (text, fontsize)
+        if key not in self._sizes:
+            probe = self.ax.text(0, 0, text, fontsize=fontsize)
+            extent = probe.get_window_extent(self.renderer)
+            probe.remove()
+            pad = 2 * LABEL_PAD * fontsize * self.ax.figure.dpi / 72.0
+            self._sizes[key] = (extent.width + pad, extent.height + pad)
+        return self._sizes[key]
+
+    def clear(self, box, within):
+        """Whether box (x0, y0, x1, y1) lies in within and off every box placed (1 px apart)."""
+        x0, y0, x1, y1 = box
+        if x0 < within[0] or y0 < within[1] or x1 > within[2] or y1 > within[3]:
+            return False
+        return not any(x0 < t.x1 + 1 and t.x0 < x1 + 1 and y0 < t.y1 + 1 and t.y0 < y1 + 1
+                       for t in self.taken)
+
+    def line_clear(self, start, end, samples=24):
+        """Whether the segment start-end crosses no box placed so far."""
+        t = np.linspace(0.0, 1.0, samples)
+        xs, ys = start[0] + t * (end[0] - start[0]), start[1] + t * (end[1] - start[1])
+        return not any(np.any((xs > b.x0) & (xs < b.x1) & (ys > b.y0) & (ys < b.y1))
+                       for b in self.taken)
+
+    def place(self, box, text, fontsize):
+        """Draw the number centred in box (pixels; kept in data coordinates) and take box."""
+        self.taken.append(Bbox([box[:2], box[2:]]))
+        x, y = self.ax.transData.inverted().transform(((box[0] + box[2]) / 2,
+                                                       (box[1] + box[3]) / 2))
+        return self.ax.text(x, y, text, ha='center', va='center', fontsize=fontsize,
+                            color='white', zorder=4, gid=LEAF_LABEL_GID, clip_on=False,
+                            bbox=dict(boxstyle=f'round,pad={LABEL_PAD}', facecolor='black',
+                                      alpha=0.55, linewidth=0))
+
+
+def _number_leaves(fig, ax, leaves, obstacles):
+    """Give each leaf its number where it fits clear of the others; return those left out."""
+    renderer = fig.canvas.get_renderer()
+    frame = ax.get_window_extent(renderer)
+    frame = (frame.x0, frame.y0, frame.x1, frame.y1)
+    boxes = _Boxes(ax, renderer, obstacles)
+    cells = {}
+    for leaf in leaves:
+        (x0, y0), (x1, y1) = ax.transData.transform([leaf['lower_bounds'],
+                                                     leaf['upper_bounds']])
+        cells[leaf['category_id']] = (max(x0, frame[0]), max(y0, frame[1]),
+                                      min(x1, frame[2]), min(y1, frame[3]))
+    # Large cells first: they have room at any size; thin ones then take what is left.
+    order = sorted(cells, key=lambda c: (-(cells[c][2] - cells[c][0])
+                                         * (cells[c][3] - cells[c][1]), c))
+    left = [c for c in order if not _number_inside(boxes, c, cells[c])]
+    return sorted(c for c in left if not _number_beside(boxes, c, cells[c], frame))
+
+
+def _number_inside(boxes, category, cell):
+    x0, y0, x1, y1 = cell
+    text = str(category)
+    for size in LEAF_LABEL_SIZES:
+        w, h = boxes.size(text, size)
+        # Bottom right first (where the numbers always were), then the other corners.
+        right, top = x1 - INSET_PX - w, y1 - INSET_PX - h
+        for left, bottom in ((right, y0 + INSET_PX), (right, top), (x0 + INSET_PX, y0 + INSET_PX),
+                             (x0 + INSET_PX, top)):
+            box = (left, bottom, left + w, bottom + h)
+            if boxes.clear(box, cell):
+                boxes.place(box, text, size)
+                return True
+    return False
+
+
+def _number_beside(boxes, category, cell, frame):
+    x0, y0, x1, y1 = cell
+    text = str(category)
+    w, h = boxes.size(text, LEADER_SIZE)
+    # The leader starts at the cell's right end, halfway up (its visible part).
+    anchor = (max(x0, x1 - 6.0), (y0 + y1) / 2)
+    for reach in LEADER_REACH_PX:
+        for dx, dy in ((-reach, reach), (-reach, -reach), (0, reach), (0, -reach),
+                       (reach, reach), (reach, -reach), (-2 * reach, 0), (2 * reach, 0)):
+            cx, cy = anchor[0] + dx, anchor[1] + dy
+            box = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+            if boxes.clear(box, frame) and boxes.line_clear(anchor, (cx, cy)):
+                boxes.place(box, text, LEADER_SIZE)
+                ends = boxes.ax.transData.inverted().transform([anchor, (cx, cy)])
+                boxes.ax.add_line(Line2D(ends[:, 0], ends[:, 1], color='white', lw=0.8,
+                                         zorder=3, solid_capstyle='round'))
+                return True
+    return False
 
 
 def _light(colour, amount=0.5):
@@ -104,49 +236,122 @@ def _colormap(name):
     return matplotlib.colormaps[name]
 
 
-def polar_plot(analysis, path):
+POLAR_HOLE = 0.2                # the centre's empty disc, as a share of the distance range
+RECENCY_RANGE = (0.3, 1.0)      # the part of Greys the turns span: the oldest stay visible
+# Where the rings' labels may go: every 5 deg, clear of the spokes (multiples of 45 deg).
+RING_LABEL_ANGLES = tuple(a for a in range(-175, 180, 5) if min(a % 45, -a % 45) >= 10)
+RING_LABEL_CLEARANCE = 0.08     # of the radius: how near a goal crowds a ring's label
+AREA_SMOOTHING = 1.0            # grid steps (Gaussian sigma): an area's edge, not its steps
+
+
+def _quiet_angle(goals, rings, origin):
+    """
+    Return the allowed ray where the rings' labels have the fewest goals near them.
+
+    goals: (rotation deg, distance mm); rings: the labelled distances; origin: the distance at
+    the centre. Nearness is measured on the drawing (radius = distance - origin); the first
+    ray wins a tie.
+    """
+    scale = (max(rings) - origin) * RING_LABEL_CLEARANCE
+    goals = np.asarray(goals, float).reshape(-1, 2)
+    radius = goals[:, 1] - origin
+    points = np.column_stack([radius * np.cos(np.radians(goals[:, 0])),
+                              radius * np.sin(np.radians(goals[:, 0]))])
+
+    def crowd(angle):
+        at = np.radians(angle)
+        labels = np.array([[(r - origin) * np.cos(at), (r - origin) * np.sin(at)]
+                           for r in rings])
+        near = np.linalg.norm(points[:, None, :] - labels[None, :, :], axis=2) < scale
+        return int(np.sum(near.any(axis=1)))
+    return min(RING_LABEL_ANGLES, key=crowd)
+
+
+def _area_field(mask, periodic):
+    """Return a smoothed 0/1 mask: its 0.5 contour follows the edge without the grid's steps."""
+    field = np.asarray(mask, float)
+    if periodic:
+        # The last column is the first heading again: smooth around the turn, then repeat it.
+        core = gaussian_filter(field[:, :-1], AREA_SMOOTHING, mode=('nearest', 'wrap'))
+        return np.column_stack([core, core[:, :1]])
+    return gaussian_filter(field, AREA_SMOOTHING, mode='nearest')
+
+
+def polar_plot(analysis, path, areas=None):
     """Draw the polar plot of a run's analysis into path; return path."""
-    fig = Figure(figsize=(6.4, 6.4), layout='constrained')
+    return _save(polar_figure(analysis, areas), path)
+
+
+def polar_figure(analysis, areas=None):
+    """
+    Return the polar plot's Figure: goals by rotation (angle) and distance (radius).
+
+    areas: a view_areas.ViewAreas; by default the arena's own when the bag and an installed
+    view provider allow it, else the run's estimate from its turns (said in the legend).
+    The radius runs from the inner ring (the lowest distance, around an empty centre) to the
+    rim, so negative distances do not fold through the centre; the rings' labels sit where
+    there are fewest goals. A colour bar keys the turns' order.
+    """
+    if areas is None:
+        areas = view_areas(getattr(analysis.run, 'arena', None), analysis.bounds,
+                           analysis.view_map)
+    fig = Figure(figsize=(6.4, 7.2), dpi=DPI, layout='constrained')
     ax = fig.add_subplot(projection='polar')
     ax.set_theta_zero_location('N')
-    _, (d0, d1) = analysis.bounds
-    grid = analysis.view_map
-    palette = object_colours(analysis.labels.values())
+    (r0, r1), (d0, d1) = analysis.bounds
+    arena_names = [o['name'] for o in (analysis.arena or {}).get('objects', [])]
+    names = areas.names() if areas is not None else []
+    palette = object_colours([*arena_names, *names, *analysis.labels.values()])
     handles = []
-    if grid is not None:
-        rot, dist, names = grid
-        codes = np.full(names.shape, np.nan)
-        for i, name in enumerate(palette):
-            codes[names == name] = i
-        if palette:
-            half = 0.5 * (rot[1] - rot[0]) if len(rot) > 1 else 0.5
-            theta_edges = np.radians(np.append(rot - half, rot[-1] + half))
-            r_edges = np.append(dist - 2.5, dist[-1] + 2.5) - d0
-            ax.pcolormesh(theta_edges, r_edges, np.ma.masked_invalid(codes),
-                          cmap=colors.ListedColormap([_light(c) for c in palette.values()]),
-                          vmin=-0.5, vmax=len(palette) - 0.5, shading='flat', zorder=0,
-                          edgecolors='none', antialiased=False, rasterized=True)
-            handles = [Patch(facecolor=_light(c), label=f'{n} in view')
-                       for n, c in palette.items()]
+    if areas is not None and len(areas.rotations) > 1 and len(areas.distances) > 1:
+        theta, radius = np.meshgrid(np.radians(areas.rotations), areas.distances)
+        for name in names:
+            inside = _area_field(areas.labels == name, areas.periodic)
+            ax.contourf(theta, radius, inside, levels=[0.5, 1.5], colors=[_light(
+                palette[name])], antialiased=True, zorder=0)
+            handles.append(Patch(facecolor=_light(palette[name]), label=f'{name} in view'))
+        if areas.refused.any():
+            ax.contourf(theta, radius, _area_field(areas.refused, areas.periodic),
+                        levels=[0.5, 1.5],
+                        colors=['none'], hatches=['////'], zorder=0)
+            handles.append(Patch(facecolor='white', edgecolor='#777777', hatch='////',
+                                 label='drive refused: nothing seen'))
     turns = analysis.ok
+    recency = colors.LinearSegmentedColormap.from_list(
+        'recency', _colormap('Greys')(np.linspace(*RECENCY_RANGE, 256)))
+    first, last = ((min(t.index for t in turns), max(t.index for t in turns)) if turns
+                   else (0, 1))
+    norm = colors.Normalize(first, max(last, first + 1))
     if turns:
-        order = np.array([t.index for t in turns], float)
-        # The oldest turns stay visible: the grey scale starts a quarter below them.
-        lightest = order.min() - 0.25 * (np.ptp(order) + 1)
-        ax.scatter(np.radians([t.goal[0] for t in turns]), [t.goal[1] - d0 for t in turns],
-                   c=order, cmap=_colormap('Greys'), vmin=lightest, vmax=order.max(), s=14,
-                   linewidths=0, zorder=2)
+        ax.scatter(np.radians([t.goal[0] for t in turns]), [t.goal[1] for t in turns],
+                   c=[t.index for t in turns], cmap=recency, norm=norm, s=14, linewidths=0,
+                   zorder=2)
     ax.set_thetagrids(range(0, 360, 45),
                       ['0°', '45°', '90°', '135°', '±180°', '-135°', '-90°', '-45°'])
-    ax.set_rlim(0, d1 - d0)
-    ticks = np.linspace(0, d1 - d0, 5)
+    origin = d0 - POLAR_HOLE * (d1 - d0)
+    ax.set_rorigin(origin)
+    ax.set_rlim(d0, d1)
+    ticks = np.linspace(d0, d1, 5)
     ax.set_rticks(ticks)
-    ax.set_yticklabels([f'{t + d0:.0f} mm' for t in ticks], fontsize=7)
-    ax.set_rlabel_position(100)
-    ax.set_title('goals by rotation and distance (darker = more recent)', fontsize=10)
+    ax.set_yticklabels([f'{t:.0f} mm' for t in ticks], fontsize=7,
+                       bbox=dict(boxstyle='round,pad=0.1', facecolor='white', alpha=0.8,
+                                 linewidth=0))
+    ax.set_rlabel_position(_quiet_angle([t.goal for t in turns], ticks, origin))
+    ax.set_title('goals by rotation (angle) and linear distance (radius:\n'
+                 f'{d0:.0f} mm at the inner ring, {d1:.0f} mm at the rim)', fontsize=10)
+    bar = fig.colorbar(cm.ScalarMappable(norm=norm, cmap=recency), ax=ax,
+                       orientation='horizontal', fraction=0.035, pad=0.06, aspect=40)
+    bar.set_label('turn of the goal (darker = more recent)', fontsize=8)
+    bar.ax.tick_params(labelsize=7)
     if handles:
-        ax.legend(handles=handles, loc='lower left', bbox_to_anchor=(-0.08, -0.08), fontsize=8)
-    return _save(fig, path)
+        title = 'areas from the arena'
+        if areas.source != 'arena':
+            # And why not the arena's own: an old bag, a real robot, no simulator installed.
+            title = "areas estimated from the run's turns (nearest turn)" + ''.join(
+                f'\n{note}' for note in areas.notes)
+        fig.legend(handles=handles, loc='outside lower center', ncols=min(3, len(handles)),
+                   fontsize=8, title=title, title_fontsize=7.5, frameon=False)
+    return fig
 
 
 def progress_plot(analysis, path):

@@ -25,6 +25,7 @@ import numpy as np
 
 from .arena import SimArena
 from .camera import Renderer
+from .layout import parse_layout
 from .pose import Pose
 
 ROTATION_STEP_DEG = 5.0
@@ -55,6 +56,39 @@ def grid_values(bounds, step):
     return low + width * (np.arange(cells) + 0.5)
 
 
+def command_view(layout, base_dir=None, renderer=None):
+    """
+    Return view(rotation_deg, distance_mm): the ground truth a motor command's frame shows.
+
+    The command is applied exactly from the start pose (no drift, no drive noise); view returns
+    (object names, image-area fractions) of the captured frame, or None where the arena refuses
+    the drive. renderer: a Renderer of the layout to reuse (its noise does not matter).
+    """
+    renderer = renderer or Renderer(layout, base_dir=base_dir, noise=False)
+    arena = SimArena(layout)
+
+    def view(rotation_deg, distance_mm):
+        arena.pose = Pose().turned(float(rotation_deg))
+        if arena.check_drive(float(distance_mm)) is not None:
+            return None
+        in_view = renderer.in_view(arena.pose.driven(float(distance_mm))) \
+            if layout.objects else ()
+        return ([item.name for item in in_view],
+                [item.image_area_fraction for item in in_view])
+    return view
+
+
+def layout_view(layout_yaml, source='<string>'):
+    """
+    Return command_view of a layout's text: the `curiosity.arena_views` entry point.
+
+    What the report asks of a recorded arena (curiosity_report.view_areas). Image looks resolve
+    as the bridge resolved them (relative to the working directory); raises LayoutError (a
+    ValueError) for a layout that cannot be read.
+    """
+    return command_view(parse_layout(layout_yaml, source))
+
+
 def chance_level(layout, rotation_step_deg=ROTATION_STEP_DEG,
                  distance_step_mm=DISTANCE_STEP_MM, rotation_bounds_deg=ROTATION_BOUNDS_DEG,
                  distance_bounds_mm=DISTANCE_BOUNDS_MM, base_dir=None, renderer=None):
@@ -69,20 +103,17 @@ def chance_level(layout, rotation_step_deg=ROTATION_STEP_DEG,
     """
     rotations = grid_values(rotation_bounds_deg, rotation_step_deg)
     distances = grid_values(distance_bounds_mm, distance_step_mm)
-    renderer = renderer or Renderer(layout, base_dir=base_dir, noise=False)
-    arena = SimArena(layout)
+    view = command_view(layout, base_dir, renderer)
     names = [obj.name for obj in layout.objects]
     counts = dict.fromkeys(names, 0)
     seen = refused = 0
     for rotation in rotations:
-        arena.pose = Pose().turned(float(rotation))
         for distance in distances:
-            if arena.check_drive(float(distance)) is not None:
+            truth = view(rotation, distance)
+            if truth is None:
                 refused += 1
                 continue
-            in_view = renderer.in_view(arena.pose.driven(float(distance))) if names else ()
-            name = object_in_view([item.name for item in in_view],
-                                  [item.image_area_fraction for item in in_view])
+            name = object_in_view(*truth)
             if name != NONE:
                 seen += 1
                 counts[name] += 1
