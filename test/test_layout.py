@@ -14,6 +14,8 @@ from conftest import ROOT
 SRC = ROOT / 'src'
 PACKAGES = sorted(p.name for p in SRC.iterdir() if (p / 'package.xml').is_file())
 LEAVES = {'cozmo_bridge', 'perception', 'grounding'}     # they talk through messages only
+# Above the graph: the runner, and the live view (which reads wac's lexicon JSON with its reader).
+ABOVE = {'curiosity_bringup', 'curiosity_viz'}
 
 
 def _depends(package):
@@ -52,7 +54,7 @@ def test_the_core_and_the_shared_package_depend_on_no_other_package():
 
 def test_only_the_bringup_sits_on_the_leaf_packages():
     for package in PACKAGES:
-        if package != 'curiosity_bringup':
+        if package not in ABOVE:
             assert not _depends(package) & LEAVES, f'{package} depends on a leaf package'
     assert LEAVES <= _depends('curiosity_bringup')
 
