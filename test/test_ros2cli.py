@@ -256,7 +256,8 @@ def test_commands_come_from_entry_points():
     from importlib import metadata
     found = {e.name: e.value for e in metadata.entry_points(group='curiosity_ros2cli.command')}
     assert found == {name: f'curiosity_ros2cli.verbs.{name}:add_command' for name in (
-        'action', 'bag', 'interface', 'node', 'param', 'pkg', 'run', 'service', 'topic')}
+        'action', 'bag', 'daemon', 'interface', 'launch', 'node', 'param', 'pkg', 'run',
+        'service', 'topic')}
 
 
 def test_help_lists_commands_and_unknown_command_fails():
@@ -325,8 +326,11 @@ def test_interface_show_list_and_proto():
         '\tstring frame_id']
     goal = lines.index(next(x for x in lines if x.startswith('MotorCommand goal')))
     assert lines[goal + 1:goal + 3] == ['\tfloat64 rotation_deg', '\tfloat64 distance_mm']
+    # --no-comments as jazzy's ros2cli prints it: a trailing comment's '#' stays behind
+    # (ros2/ros2cli#769; test_ros2cli_more.py compares with upstream's own output).
     bare = ros2('interface', 'show', 'curiosity_msgs/msg/Turn', '--no-comments').stdout
-    assert '#' not in bare and '\n\n' not in bare and 'uint32 index\n' in bare
+    assert 'One action/perception turn' not in bare and '\n\n' not in bare
+    assert re.search(r'^uint32 index +#$', bare, re.M), bare
     action = ros2('interface', 'show', 'curiosity_msgs/action/ExecuteMotion').stdout
     assert action.count('\n---\n') == 2
     listed = ros2('interface', 'list', '-m').stdout.splitlines()

@@ -68,8 +68,9 @@ def test_send_goal_prints_the_goal_the_result_and_the_status(server):
     assert "  data: '<sequence type: uint8, length: 230400>'\n" in out, out
     assert len(out.splitlines()) < 60, len(out.splitlines())
     assert out.rstrip().endswith('Goal finished with status: SUCCEEDED'), out
+    # 230,400 YAML lines take seconds to format (14 s seen on a busy machine).
     full = ros2('action', 'send_goal', ACTION, TYPE, '{command: {rotation_deg: 30.0}}',
-                '--full-arrays')
+                '--full-arrays', timeout=120)
     assert full.returncode == 0, full.stderr
     assert 'Result:\n    error_code: 0\n' in full.stdout
     assert full.stdout.count('  - 0\n') == 230400

@@ -54,7 +54,8 @@ def _type_name(value_type):
     return 'unknown'
 
 
-def _abbreviate_array(value, field_type):
+def abbreviate_array(value, field_type):
+    """Return what --no-arr shows for an array ('<sequence type: double, length: 2>')."""
     name = _type_name(getattr(field_type, 'value_type', None))
     if isinstance(field_type, definition.Array):
         return f'<array type: {name}[{field_type.size}]>'
@@ -80,7 +81,7 @@ def convert_value(value, field_type=None, truncate_length=None, no_arr=False, no
         return value
     if isinstance(value, (tuple, list, array.array, numpy.ndarray)):
         if no_arr and field_type is not None:
-            return _abbreviate_array(value, field_type)
+            return abbreviate_array(value, field_type)
         items = value.tolist() if isinstance(value, (array.array, numpy.ndarray)) else list(value)
         more = truncate_length is not None and len(items) > truncate_length
         if more:
@@ -114,7 +115,7 @@ def readable_dict(msg, longest=64):
     for name, slot_type, value in _field_items(msg):
         if isinstance(value, (tuple, list, array.array, numpy.ndarray, bytes)) \
                 and len(value) > longest:
-            out[name] = _abbreviate_array(value, slot_type)
+            out[name] = abbreviate_array(value, slot_type)
         elif hasattr(value, 'get_fields_and_field_types'):
             out[name] = readable_dict(value, longest)
         else:
@@ -137,10 +138,25 @@ def _constant_name(msg, field, value):
     return ''
 
 
+class _MessageDumper(yaml.Dumper):
+    """
+    yaml's Dumper with mappings in field order and of no style of their own.
+
+    rosidl_runtime_py represents a message's dict as a mapping node without a flow style, so
+    `--flow-style` (default_flow_style=True) makes only the lists flow: 'data: [1, 2]' inside
+    block mappings (a mapping inside a flow list is flow as well).
+    """
+
+
+_MessageDumper.add_representer(dict, lambda dumper, data: yaml.nodes.MappingNode(
+    'tag:yaml.org,2002:map',
+    [(dumper.represent_data(k), dumper.represent_data(v)) for k, v in data.items()]))
+
+
 def to_yaml(data, flow_style=False):
     """Dump plain data as YAML the way rosidl_runtime_py's message_to_yaml does."""
-    return yaml.dump(data, allow_unicode=True, width=sys.maxsize, default_flow_style=flow_style,
-                     sort_keys=False)
+    return yaml.dump(data, Dumper=_MessageDumper, allow_unicode=True, width=sys.maxsize,
+                     default_flow_style=flow_style)
 
 
 def message_to_yaml(msg, truncate_length=None, no_arr=False, no_str=False, flow_style=False):

@@ -11,6 +11,9 @@ import collections
 import datetime
 import os
 
+from rclpy.serialization import deserialize_message
+from service_msgs.msg import ServiceEventInfo
+
 from curiosity_ros2cli import bagfiles
 from curiosity_ros2cli.command import add_verbs
 from curiosity_ros2cli.verbs import bag_play
@@ -18,6 +21,10 @@ from curiosity_ros2cli.verbs import bag_record
 from curiosity_ros2cli.verbs import bag_reindex
 
 INDENT = ' ' * 19  # width of 'Topic information: '
+SERVICE_INDENT = ' ' * 21  # width of 'Service information: '
+SERVICE_EVENT_SUFFIX = '/_service_event'
+REQUEST_EVENTS = (ServiceEventInfo.REQUEST_SENT, ServiceEventInfo.REQUEST_RECEIVED)
+RESPONSE_EVENTS = (ServiceEventInfo.RESPONSE_SENT, ServiceEventInfo.RESPONSE_RECEIVED)
 
 # What `ros2 bag info` prints; topics are (name, type, count, serialization formats).
 Summary = collections.namedtuple(
@@ -31,6 +38,10 @@ def add_command(commands):
     parser.add_argument('bag_path', help='Bag to open')
     parser.add_argument('-s', '--storage', default='', help='Storage implementation of bag '
                         '(accepted for compatibility; it is detected)')
+    parser.add_argument('-t', '--topic-name', action='store_true',
+                        help='Only display topic names.')
+    parser.add_argument('-v', '--verbose', action='store_true',
+                        help='Display request/response information for services')
     parser.set_defaults(func=_info)
     bag_play.add_verb(verbs)
     bag_record.add_verb(verbs)
@@ -113,27 +124,119 @@ def _summary(path):
         reader.close()
 
 
+def is_service_event_topic(name, msgtype):
+    """Tell whether a topic holds service events (rosbag2 records services as such topics)."""
+    return (len(name) > len(SERVICE_EVENT_SUFFIX) and name.endswith(SERVICE_EVENT_SUFFIX)
+            and len(msgtype) > len('_Event') and '/srv/' in msgtype
+            and msgtype.endswith('_Event'))
+
+
+def _service(topic):
+    """Return (service name, service type) of a service event topic's (name, type, ...)."""
+    return topic[0][:-len(SERVICE_EVENT_SUFFIX)], topic[1][:-len('_Event')]
+
+
+def count_requests_and_responses(events):
+    """
+    Count the requests and the responses among a service's events, as rosbag2 does.
+
+    events: (event_type, client_gid, sequence_number) of each recorded event. A request or a
+    response is one (client, sequence number): its _SENT and _RECEIVED events count once.
+    """
+    requests, responses = set(), set()
+    for event_type, client, sequence in events:
+        if event_type in REQUEST_EVENTS:
+            requests.add((client, sequence))
+        elif event_type in RESPONSE_EVENTS:
+            responses.add((client, sequence))
+    return len(requests), len(responses)
+
+
+def read_service_counts(path, summary):
+    """Return {service event topic: (requests, responses)} read from the bag's messages."""
+    names = [t[0] for t in summary.topics if is_service_event_topic(t[0], t[1])]
+    if not names:
+        return {}
+    reader = bagfiles.open_bag(path)
+    if isinstance(reader, str):
+        return reader
+    events = {name: [] for name in names}
+    try:
+        connections = [c for c in reader.connections if c.topic in events]
+        for connection, _, data in reader.messages(connections=connections):
+            try:
+                # The event's first field is its ServiceEventInfo: read just that prefix.
+                info = deserialize_message(bytes(data), ServiceEventInfo)
+            except Exception as exc:  # noqa: B902 (rmw reports bad data in several ways)
+                return f"ros2 bag: cannot read a service event of '{connection.topic}': {exc}"
+            events[connection.topic].append(
+                (info.event_type, bytes(info.client_gid), info.sequence_number))
+    except Exception as exc:  # noqa: B902 (rosbags raises many kinds on corrupt input)
+        return f"ros2 bag: cannot read the bag '{path}': {' '.join(str(exc).split())}"
+    finally:
+        reader.close()
+    return {name: count_requests_and_responses(found) for name, found in events.items()}
+
+
+def info_text(summary, size, service_counts=None):
+    """
+    Return what `ros2 bag info` prints, rosbag2's layout line for line.
+
+    Service event topics are not topics there: they are counted out of Messages and listed
+    under Service information, with their event counts, or with service_counts (from
+    read_service_counts: `--verbose`) their request and response counts.
+    """
+    events = [t for t in summary.topics if is_service_event_topic(t[0], t[1])]
+    topics = [t for t in summary.topics if not is_service_event_topic(t[0], t[1])]
+    names = [os.path.basename(f) for f in summary.files] or ['']
+    duration = summary.duration
+    lines = ['', f'Files:             {names[0]}']
+    lines += [f'{INDENT}{name}' for name in names[1:]]
+    lines += [
+        f'Bag size:          {format_size(size)}',
+        f'Storage id:        {summary.storage_id}',
+        f"ROS Distro:        {summary.distro or 'unknown'}",
+        f'Duration:          {duration // 10**9}.{duration % 10**9:09d}s',
+        f'Start:             {format_time(summary.start)}',
+        f'End:               {format_time(summary.start + duration)}',
+        f'Messages:          {summary.count - sum(t[2] for t in events)}']
+    rows = [f'Topic: {name} | Type: {msgtype} | Count: {count} | Serialization Format: {fmt}'
+            for name, msgtype, count, fmt in topics] or ['']
+    lines.append('Topic information: ' + f'\n{INDENT}'.join(rows))
+    lines.append(f'Service:           {len(events)}')
+    if service_counts is None:
+        rows = [f'Service: {name} | Type: {msgtype} | Event Count: {topic[2]} | '
+                f'Serialization Format: {topic[3]}'
+                for topic, (name, msgtype) in ((t, _service(t)) for t in events)]
+    else:
+        rows = [f'Service: {name} | Type: {msgtype} | '
+                f'Request Count: {service_counts[topic[0]][0]} | '
+                f'Response Count: {service_counts[topic[0]][1]} | '
+                f'Serialization Format: {topic[3]}'
+                for topic, (name, msgtype) in ((t, _service(t)) for t in events)]
+    # rosbag2 ends a list of services with an empty line, a bag without any right after the
+    # title.
+    text = '\n'.join(lines) + '\nService information: '
+    if rows:
+        text += f'\n{SERVICE_INDENT}'.join(rows) + '\n'
+    return text + '\n'
+
+
 def _info(args):
     summary = _summary(args.bag_path)
     if isinstance(summary, str):
         return summary
+    if args.topic_name and args.verbose:
+        print("Warning! You have set both the '-t' and '-v' parameters. The '-t' parameter "
+              'will be ignored.')
+    if args.topic_name and not args.verbose:
+        for name, msgtype, _, _ in summary.topics:
+            if not is_service_event_topic(name, msgtype):
+                print(name)
+        return 0
+    counts = read_service_counts(args.bag_path, summary) if args.verbose else None
+    if isinstance(counts, str):
+        return counts
     size = sum(os.path.getsize(f) for f in summary.files if os.path.isfile(f))
-    print()
-    names = [os.path.basename(f) for f in summary.files] or ['']
-    print(f'Files:             {names[0]}')
-    for name in names[1:]:
-        print(f'{INDENT}{name}')
-    print(f'Bag size:          {format_size(size)}')
-    print(f'Storage id:        {summary.storage_id}')
-    print(f"ROS Distro:        {summary.distro or 'unknown'}")
-    duration = summary.duration
-    print(f'Duration:          {duration // 10**9}.{duration % 10**9:09d}s')
-    print(f'Start:             {format_time(summary.start)}')
-    print(f'End:               {format_time(summary.start + duration)}')
-    print(f'Messages:          {summary.count}')
-    lines = [f'Topic: {name} | Type: {msgtype} | Count: {count} | Serialization Format: {fmt}'
-             for name, msgtype, count, fmt in summary.topics]
-    print('Topic information: ' + f'\n{INDENT}'.join(lines))
-    print('Service:           0')
-    print('Service information: ')
+    print(info_text(summary, size, counts), end='')
     return 0

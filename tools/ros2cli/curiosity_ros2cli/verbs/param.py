@@ -1,5 +1,5 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""`ros2 param list|get|set|describe|dump`: a node's parameters through its parameter services."""
+"""`ros2 param list|get|set|delete|describe|dump|load`: a node's parameters via services."""
 
 import re
 import sys
@@ -9,6 +9,7 @@ from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType
 from rcl_interfaces.msg import ParameterValue
 import rclpy
+from rclpy.parameter import parameter_dict_from_yaml_file
 from rclpy.parameter import parameter_value_to_python
 from rclpy.parameter_client import AsyncParameterClient
 import yaml
@@ -84,6 +85,12 @@ def add_command(commands):
     _add_node_options(parser)
     parser.set_defaults(func=_reporting(_set))
 
+    parser = verbs.add_parser('delete', help='Delete parameter')
+    parser.add_argument('node_name', help='Name of the ROS node')
+    parser.add_argument('parameter_name', help='Name of the parameter')
+    _add_node_options(parser)
+    parser.set_defaults(func=_reporting(_delete))
+
     parser = verbs.add_parser('describe', help='Show descriptive information about declared '
                               'parameters')
     parser.add_argument('node_name', help='Name of the ROS node')
@@ -96,6 +103,15 @@ def add_command(commands):
     parser.add_argument('node_name', help='Name of the ROS node')
     _add_node_options(parser)
     parser.set_defaults(func=_reporting(_dump))
+
+    parser = verbs.add_parser('load', help='Load parameter file for a node')
+    parser.add_argument('node_name', help='Name of the ROS node')
+    parser.add_argument('parameter_file', help='Parameter file (as `ros2 param dump` writes '
+                        'it, or any --params-file)')
+    parser.add_argument('--no-use-wildcard', action='store_true',
+                        help="Do not load parameters in the '/**' namespace into the node")
+    _add_node_options(parser)
+    parser.set_defaults(func=_reporting(_load))
 
 
 def _add_node_options(parser):
@@ -335,6 +351,63 @@ def _set(args):
     if not result.successful:
         return f'Setting parameter failed{reason}'
     print(f'Set parameter successful{reason}')
+    return 0
+
+
+def _delete(args):
+    # A parameter set to "not set" is deleted (undeclared), where the node allows it.
+    parameter = ParameterMsg(name=args.parameter_name,
+                             value=ParameterValue(type=ParameterType.PARAMETER_NOT_SET))
+    with graph.cli_node() as node:
+        target, client = _client(node, args)
+        response = _result(node, client.set_parameters([parameter]), target)
+    if not response.results:
+        return 'Deleting parameter failed'
+    result = response.results[0]
+    reason = f': {result.reason}' if result.reason else ''
+    if not result.successful:
+        return f'Deleting parameter failed{reason}'
+    print(f'Deleted parameter successfully{reason}')
+    return 0
+
+
+def read_parameter_file(path, use_wildcard):
+    """
+    Return the Parameter messages `ros2 param load` sets from a parameters file.
+
+    rclpy reads it as upstream does: every node's `ros__parameters` in the file, and those of
+    '/**' first when use_wildcard (a node's own then override them); each value's type is
+    guessed from its YAML text. Raises _Failure naming the file and what is wrong with it.
+    """
+    try:
+        return list(parameter_dict_from_yaml_file(path, use_wildcard).values())
+    except OSError as exc:
+        raise _Failure(f"Cannot read the parameter file '{path}': {exc.strerror or exc}")
+    except yaml.YAMLError as exc:
+        raise _Failure(f"The parameter file '{path}' is not valid YAML: "
+                       f"{' '.join(str(exc).split())}")
+    except RuntimeError as exc:
+        raise _Failure(f"The parameter file '{path}': {exc}")
+    except (AttributeError, TypeError, ValueError):
+        raise _Failure(f"The parameter file '{path}' is not a parameter file: expected "
+                       "'<node name>: {ros__parameters: {<name>: <value>, ...}}'")
+
+
+def _load(args):
+    parameters = read_parameter_file(args.parameter_file, not args.no_use_wildcard)
+    with graph.cli_node() as node:
+        target, client = _client(node, args)
+        response = _result(node, client.set_parameters(parameters), target)
+    if len(response.results) != len(parameters):
+        return f"Node '{target}' did not answer for every parameter"
+    # A refusal is a line on stderr and the exit status stays 0, as upstream: every dump holds
+    # read-only parameters (start_type_description_service at least) that a load cannot set.
+    for parameter, result in zip(parameters, response.results):
+        reason = f': {result.reason}' if result.reason else ''
+        if result.successful:
+            print(f'Set parameter {parameter.name} successful{reason}')
+        else:
+            print(f'Set parameter {parameter.name} failed{reason}', file=sys.stderr)
     return 0
 
 

@@ -1,8 +1,9 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""`ros2 topic list|info|type|find` here; echo, hz and pub live in topic_<verb>.py."""
+"""`ros2 topic list|info|type|find` here; bw, echo, hz and pub live in topic_<verb>.py."""
 
 from curiosity_ros2cli import graph
 from curiosity_ros2cli.command import add_verbs
+from curiosity_ros2cli.verbs import topic_bw
 from curiosity_ros2cli.verbs import topic_echo
 from curiosity_ros2cli.verbs import topic_hz
 from curiosity_ros2cli.verbs import topic_pub
@@ -48,6 +49,7 @@ def add_command(commands):
     graph.add_spin_time_argument(parser)
     parser.set_defaults(func=_find)
 
+    topic_bw.add_verb(verbs)
     topic_echo.add_verb(verbs)
     topic_hz.add_verb(verbs)
     topic_pub.add_verb(verbs)
