@@ -1,5 +1,8 @@
-# colcon defaults for this workspace (ros2_ws/setup.bash exports COLCON_DEFAULTS_FILE to this file).
-# Run colcon from ros2_ws/: build/, install/ and log/ land here; the packages live in ../src.
+# colcon defaults of this workspace. colcon reads a colcon_defaults.yaml in the folder it runs in
+# (colcon-defaults >= 0.2.7), so these apply to colcon run from ros2_ws/ only: build/, install/
+# and log/ land here and the packages are found in ../src. bootstrap.sh and test.sh also name
+# this file in COLCON_DEFAULTS_FILE for their own colcon runs; setup.bash does not export it, so
+# `colcon build` in a user's own (overlay) workspace finds that workspace's packages.
 build:
   base-paths: ["../src"]
 test:
@@ -8,3 +11,5 @@ test:
   event-handlers: ["console_direct-"]
 test-result:
   verbose: true
+list:
+  base-paths: ["../src"]

@@ -1,7 +1,9 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 #
 # source ros2_ws/setup.bash — a shell with the project's venv, the colcon overlay and
-# discovery kept on this host. Run ros2_ws/bootstrap.sh (or `make test`) once before.
+# discovery kept on this host. Run ros2_ws/bootstrap.sh (or `make test`) once before. When the
+# bootstrap built on a ROS 2 Jazzy install (CURIOSITY_ROS=system), the overlay's setup sources
+# that install too.
 #
 # DDS discovery stays on localhost by default (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST,
 # ROS_STATIC_PEERS=127.0.0.1). To reach a robot or nodes on another host, widen it on purpose:
@@ -28,15 +30,19 @@ fi
 
 export VIRTUAL_ENV="$_cc_root/.venv"
 case ":$PATH:" in *":$VIRTUAL_ENV/bin:"*) ;; *) export PATH="$VIRTUAL_ENV/bin:$PATH" ;; esac
-# The ROS wheels install their share/ into the venv: make it the underlay of the overlay.
-case ":${AMENT_PREFIX_PATH:-}:" in
-  *":$VIRTUAL_ENV:"*) ;;
-  *) export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}" ;;
-esac
-case ":${CMAKE_PREFIX_PATH:-}:" in
-  *":$VIRTUAL_ENV:"*) ;;
-  *) export CMAKE_PREFIX_PATH="$VIRTUAL_ENV${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}" ;;
-esac
+# pip mode: the ROS wheels install their share/ into the venv, so it is the underlay of the
+# overlay. system mode (a ROS 2 Jazzy install): the install is, and install/setup.bash below
+# sources it; the venv then only holds Python packages.
+if [ "$(cut -d' ' -f1 "$VIRTUAL_ENV/.ros-mode" 2>/dev/null)" != system ]; then
+  case ":${AMENT_PREFIX_PATH:-}:" in
+    *":$VIRTUAL_ENV:"*) ;;
+    *) export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}" ;;
+  esac
+  case ":${CMAKE_PREFIX_PATH:-}:" in
+    *":$VIRTUAL_ENV:"*) ;;
+    *) export CMAKE_PREFIX_PATH="$VIRTUAL_ENV${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}" ;;
+  esac
+fi
 
 # colcon's scripts read unset variables: source them without `set -u` (restored after).
 case $- in *u*) _cc_nounset=1; set +u ;; *) _cc_nounset=0 ;; esac
@@ -44,7 +50,12 @@ case $- in *u*) _cc_nounset=1; set +u ;; *) _cc_nounset=0 ;; esac
 COLCON_CURRENT_PREFIX="$_cc_ws/install" . "$_cc_ws/install/setup.bash"
 [ "$_cc_nounset" = 1 ] && set -u
 
-export COLCON_DEFAULTS_FILE="$_cc_ws/colcon_defaults.yaml"
+# No COLCON_DEFAULTS_FILE: exported, it would point every colcon run (a user's own overlay
+# workspace too) at our sources. colcon reads ros2_ws/colcon_defaults.yaml by itself when run
+# from ros2_ws/; our scripts name it. An older setup.bash exported it: drop that one.
+if [ "${COLCON_DEFAULTS_FILE:-}" = "$_cc_ws/colcon_defaults.yaml" ]; then
+  unset COLCON_DEFAULTS_FILE
+fi
 export RMW_IMPLEMENTATION="${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
 export ROS_DISTRO="${ROS_DISTRO:-jazzy}"
 if [ "${CURIOSITY_KEEP_DISCOVERY:-0}" != 1 ]; then

@@ -17,8 +17,12 @@ results="$ROOT/test-results"
 mkdir -p "$results"
 
 echo "== colcon test (packages in src/, ROS_DOMAIN_ID=$ROS_DOMAIN_ID) =="
-(cd "$WS" && colcon test --event-handlers console_direct- summary+) ; colcon_rc=$?
-(cd "$WS" && colcon test-result --verbose) | tee "$results/colcon-summary.txt"
+# The workspace's defaults (base paths ../src) named for these two runs only: setup.bash does
+# not export them (they would capture every colcon run, a test's own overlay build too).
+defaults="$WS/colcon_defaults.yaml"
+(cd "$WS" && COLCON_DEFAULTS_FILE="$defaults" colcon test --event-handlers console_direct- summary+)
+colcon_rc=$?
+(cd "$WS" && COLCON_DEFAULTS_FILE="$defaults" colcon test-result --verbose) | tee "$results/colcon-summary.txt"
 colcon_line="$(grep -E '^Summary:' "$results/colcon-summary.txt" | tail -1)"
 
 echo

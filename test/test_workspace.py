@@ -7,6 +7,7 @@ import re
 import shutil
 import signal
 import subprocess
+import sys
 import time
 
 from conftest import ROOT
@@ -230,3 +231,179 @@ def test_curiosity_without_its_peers_says_which_domain_it_waits_on(ros_env, tmp_
             log.read_text()
     finally:
         assert stop_processes([proc]) == [0], log.read_text()
+
+
+# --- A stock ROS 2 Jazzy install (CURIOSITY_ROS=system). No /opt/ros exists here: these tests
+# --- run the bootstrap's checks and its --dry-run plan against a fake install tree.
+
+def _fake_jazzy(base, python='3.11', drop=()):
+    """Make a fake /opt/ros/jazzy (ament index, rclpy) and Ubuntu's numpy and colcon."""
+    sys.path.insert(0, str(ROOT / 'ros2_ws'))
+    try:
+        import venv_tools
+    finally:
+        sys.path.pop(0)
+    prefix = base / 'opt' / 'ros' / 'jazzy'
+    site = prefix / 'lib' / f'python{python}' / 'site-packages'
+    dist = base / 'usr' / 'lib' / 'python3' / 'dist-packages'
+    index = prefix / 'share' / 'ament_index' / 'resource_index' / 'packages'
+    index.mkdir(parents=True)
+    for name in {'rclpy', *venv_tools.ros_dependencies(ROOT / 'src')} - set(drop):
+        (index / name).write_text('')
+    modules = {site / 'rclpy': '', dist / 'numpy': "__version__ = '1.26.4'\n",
+               dist / 'colcon_core': '', dist / 'colcon_ros': ''}
+    for folder, text in modules.items():
+        folder.mkdir(parents=True)
+        (folder / '__init__.py').write_text(text)
+    (prefix / 'local_setup.bash').write_text('')
+    (prefix / 'setup.bash').write_text(
+        'export ROS_DISTRO=jazzy\n'
+        f'export AMENT_PREFIX_PATH={prefix}${{AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}}\n'
+        f'export PYTHONPATH={site}:{dist}${{PYTHONPATH:+:$PYTHONPATH}}\n')
+    return prefix
+
+
+def _mini_repo(base):
+    """Copy what the bootstrap reads (ros2_ws/ and every package.xml): a clone without .venv."""
+    repo = base / 'repo'
+    (repo / 'ros2_ws').mkdir(parents=True)
+    for path in (ROOT / 'ros2_ws').glob('*'):
+        if path.suffix in ('.sh', '.py', '.txt', '.yaml') and path.is_file():
+            shutil.copy(path, repo / 'ros2_ws' / path.name)
+    for xml in (ROOT / 'src').glob('*/package.xml'):
+        (repo / 'src' / xml.parent.name).mkdir(parents=True)
+        shutil.copy(xml, repo / 'src' / xml.parent.name / 'package.xml')
+    return repo
+
+
+def _jazzy_shell(script, prefix=None, **env):
+    """Run script in a new shell (no venv on PATH), after sourcing prefix's setup.bash."""
+    path = os.pathsep.join(p for p in os.environ['PATH'].split(os.pathsep)
+                           if not p.startswith(str(ROOT / '.venv')))
+    base = {k: v for k, v in os.environ.items()
+            if not k.startswith(('ROS_', 'AMENT_', 'COLCON_', 'CURIOSITY_', 'CMAKE_'))
+            and k not in ('PYTHONPATH', 'VIRTUAL_ENV', 'PYTHON')}
+    base.update(PATH=path, **env)
+    if prefix is not None:
+        script = f'source {prefix}/setup.bash && {script}'
+    return subprocess.run(['bash', '-c', script], env=base, capture_output=True, text=True,
+                          timeout=60)
+
+
+def test_bootstrap_dry_run_on_a_jazzy_install_installs_only_our_dependencies(tmp_path):
+    prefix = _fake_jazzy(tmp_path)
+    repo = _mini_repo(tmp_path)
+    out = _jazzy_shell(f'bash {repo}/ros2_ws/bootstrap.sh --dry-run', prefix)
+    assert out.returncode == 0, out.stdout + out.stderr
+    text = out.stdout
+    assert f'ROS 2 from: system (a ROS 2 Jazzy install is sourced); install {prefix}' in text
+    assert "Python 3.11 (python3.11), the system's numpy 1.26.4" in text
+    assert f'-m venv --system-site-packages {repo}/.venv' in text
+    installs = [line for line in text.splitlines() if 'would run: pip install' in line]
+    # Our dependencies, pinned by the system lock and the system's numpy; no ROS wheels.
+    assert installs and all('constraints-system.txt' in line and '.numpy-pin.txt' in line
+                            for line in installs), installs
+    assert not any('ros-jazzy-' in line or 'colcon' in line for line in installs), installs
+    assert any(' scipy ' in line and ' rosbags ' in line for line in installs), installs
+    assert 'tools/ros2cli' not in text and 'fix-cmake' not in text
+    assert 'numpy==1.26.4' in text
+    assert f'{repo}/.venv/bin/colcon build --base-paths {repo}/src' in text
+    assert 'dry run: nothing was changed' in text
+    assert not (repo / '.venv').exists() and not (repo / 'ros2_ws' / 'build').exists()
+
+
+def test_bootstrap_dry_run_without_models_leaves_the_model_groups_out(tmp_path):
+    prefix = _fake_jazzy(tmp_path)
+    repo = _mini_repo(tmp_path)
+    out = _jazzy_shell(f'bash {repo}/ros2_ws/bootstrap.sh --dry-run --without models', prefix)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert not re.search(r'\btorch\b', out.stdout), out.stdout
+    assert not re.search(r'efficientnet-lite-pytorch\b(?!-)', out.stdout), out.stdout
+    assert "would install group 'rest'" in out.stdout
+
+
+def test_bootstrap_on_a_jazzy_install_names_the_missing_ros_packages(tmp_path):
+    prefix = _fake_jazzy(tmp_path, drop=('ament_flake8', 'std_srvs'))
+    repo = _mini_repo(tmp_path)
+    out = _jazzy_shell(f'bash {repo}/ros2_ws/bootstrap.sh --dry-run', prefix)
+    assert out.returncode == 1
+    assert ('the ROS 2 install lacks the packages ament_flake8 std_srvs; install them: '
+            'sudo apt install ros-jazzy-ament-flake8 ros-jazzy-std-srvs') in out.stderr
+    assert not (repo / '.venv').exists()
+
+
+def test_bootstrap_on_a_jazzy_install_needs_the_python_it_was_built_for(tmp_path):
+    prefix = _fake_jazzy(tmp_path, python='3.12')
+    repo = _mini_repo(tmp_path)
+    out = _jazzy_shell(f'bash {repo}/ros2_ws/bootstrap.sh --dry-run', prefix,
+                       PYTHON='python3.11')
+    assert out.returncode == 1
+    assert f"'python3.11' is Python 3.11, but {prefix} is built for Python 3.12" in out.stderr
+
+
+def test_bootstrap_modes_are_not_mixed(tmp_path):
+    prefix = _fake_jazzy(tmp_path)
+    repo = _mini_repo(tmp_path)
+    script = f'bash {repo}/ros2_ws/bootstrap.sh --dry-run'
+    out = _jazzy_shell(script, prefix, CURIOSITY_ROS='pip')
+    assert out.returncode == 1 and 'a ROS 2 Jazzy install is sourced' in out.stderr, out.stderr
+    out = _jazzy_shell(script, CURIOSITY_ROS='system')
+    assert out.returncode == 1
+    assert 'CURIOSITY_ROS=system, but no ROS 2 Jazzy install is sourced' in out.stderr
+    out = _jazzy_shell(script, CURIOSITY_ROS='humble')
+    assert out.returncode == 1 and "CURIOSITY_ROS='humble': expected 'pip'" in out.stderr
+    # A venv made for the wheels from PyPI stays so: the sourced install is refused.
+    (repo / '.venv' / 'bin').mkdir(parents=True)
+    (repo / '.venv' / 'bin' / 'python').symlink_to(shutil.which('python3.11'))
+    (repo / '.venv' / '.ros-mode').write_text('pip\n')
+    out = _jazzy_shell(script, prefix)
+    assert out.returncode == 1 and 'rm -rf .venv && make clean' in out.stderr, out.stderr
+    out = _jazzy_shell(script, prefix, CURIOSITY_ROS='system')
+    assert out.returncode == 1
+    assert 'was made for CURIOSITY_ROS=pip, not system' in out.stderr, out.stderr
+
+
+def test_bootstrap_dry_run_changes_nothing_here():
+    stamps = [ROOT / '.venv' / '.deps-stamp', ROOT / 'ros2_ws' / '.stamp-build']
+    before = [path.read_text() if path.exists() else None for path in stamps]
+    out = _fresh_shell('bash ros2_ws/bootstrap.sh --dry-run')
+    assert out.returncode == 0, out.stderr
+    assert 'ROS 2 from: pip' in out.stdout
+    assert 'dry run: nothing was changed' in out.stdout
+    assert [path.read_text() if path.exists() else None for path in stamps] == before
+
+
+# Every rosdep key our package.xml files use, checked against ros/rosdistro's rosdep/base.yaml
+# and rosdep/python.yaml (commit 8468e88, 2026-08-22): what it installs on Ubuntu 24.04.
+ROSDEP_KEYS = {
+    'python3-numpy': 'apt python3-numpy', 'python3-scipy': 'apt python3-scipy',
+    'python3-numba': 'apt python3-numba', 'python3-opencv': 'apt python3-opencv',
+    'python3-yaml': 'apt python3-yaml', 'python3-matplotlib': 'apt python3-matplotlib',
+    'python3-sklearn': 'apt python3-sklearn', 'python3-pil': 'apt python3-pil',
+    'python3-pytest': 'apt python3-pytest', 'python3-hypothesis': 'apt python3-hypothesis',
+    'python3-torch': 'apt python3-torch',
+    'python3-rosbags-pip': 'pip rosbags', 'mcap-ros2-support': 'pip mcap-ros2-support',
+    'python3-onnxruntime-pip': 'pip onnxruntime',
+    'python3-transformers-pip': 'pip transformers',
+}
+# The ROS 2 packages they use (a Jazzy install has each as ros-jazzy-<name>).
+ROS_PACKAGES = {
+    'ament_cmake', 'ament_flake8', 'ament_index_python', 'ament_pep257', 'builtin_interfaces',
+    'rcl_interfaces', 'rclpy', 'ros2launch', 'rosidl_default_generators',
+    'rosidl_default_runtime', 'sensor_msgs', 'std_msgs', 'std_srvs',
+}
+
+
+def test_package_xml_dependencies_are_rosdep_keys_that_exist():
+    import xml.etree.ElementTree as ET
+    xmls = sorted((ROOT / 'src').glob('*/package.xml'))
+    ours = {ET.parse(xml).getroot().findtext('name') for xml in xmls}
+    unknown = {}
+    for xml in xmls:
+        root = ET.parse(xml).getroot()
+        for tag in ('depend', 'build_depend', 'buildtool_depend', 'exec_depend', 'test_depend'):
+            for element in root.iter(tag):
+                name = element.text.strip()
+                if name not in ours | ROS_PACKAGES | set(ROSDEP_KEYS):
+                    unknown.setdefault(xml.parent.name, []).append(name)
+    assert not unknown, f'not a checked rosdep key or ROS package: {unknown}'

@@ -17,6 +17,7 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <!-- The cozmo back-end also needs the Anki SDK (pip: cozmo 1.4.10; no rosdep key),
        imported only when that back-end is selected. -->
 

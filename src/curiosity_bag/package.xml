@@ -18,7 +18,9 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-rosbags-pip</exec_depend>
-  <!-- mcap (the MCAP reader used for recovery) has no rosdep key: it comes from PyPI with the workspace requirements -->
+  <!-- mcap (the MCAP reader of recovery.py) has no rosdep key of its own: the key
+       mcap-ros2-support (pip) installs it as that package's dependency. -->
+  <exec_depend>mcap-ros2-support</exec_depend>
 
   <test_depend>ament_flake8</test_depend>
   <test_depend>ament_pep257</test_depend>

@@ -15,10 +15,14 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
 
   <test_depend>ament_flake8</test_depend>
   <test_depend>ament_pep257</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <!-- Tests only: the polar plot's arena areas are checked against the simulator's own view.
+       The report itself never imports the bridge (a leaf package); see view_areas.py. -->
+  <test_depend>cozmo_bridge</test_depend>
 
   <export>
     <build_type>ament_python</build_type>
