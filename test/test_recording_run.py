@@ -1,8 +1,9 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The recorder across processes, against the fake bridge and perception (fake_peers.py): a run
-of N turns is N turns in the bag (rosbags and mcap), a SIGKILL of the recorder loses no turn it
-wrote (after `reindex`), the bag replays into the `replay` node with matching regions,
+The recorder across processes, against the fake bridge and perception (fake_peers.py).
+
+A run of N turns is N turns in the bag (rosbags and mcap), a SIGKILL of the recorder loses no
+turn it wrote (after `reindex`), the bag replays into the `replay` node with matching regions,
 and a resumed run goes on as the uninterrupted one.
 
     python test_recording_run.py play BAG   # publish a bag's turns and trees raw, as fast as
@@ -172,33 +173,41 @@ def _run_info(log, bag_root):
     return RunBag(bag_root / found.group(1))
 
 
-def test_a_recorder_started_long_before_or_after_the_run_records_its_identity(ros_env,
-                                                                             tmp_path):
+def test_a_recorder_started_long_before_or_during_the_run_records_its_identity(ros_env,
+                                                                              tmp_path):
     # The run's identity comes latched on /curiosity/run_info: no query, no time limit, so an
     # early recorder waits for it however long it takes (nothing in it has a clock: seconds
-    # here stand for the README's 30) and a late one, joining after the last turn, gets it.
+    # here stand for the README's 30) and a late one, joining mid-run, gets it and the turns
+    # before it (the node keeps up to 1,000 for late joiners). The node exits after a run of N
+    # turns, so this run is open (turns 0) and ends by Ctrl-C once the late recorder is in;
+    # both recorders then close their bags by themselves.
     graph = Graph(ros_env, tmp_path)
     try:
         graph.peers('id-peers')
         every = ('-p', 'log_every_s:=0.0')       # a progress line per message
         early, early_log = graph.recorder('early', '-p', 'bag_root:=early', *every)
-        _, log = graph.curiosity('id', '-p', 'seed:=7', '-p', 'preset:=experiment1',
-                                 '-p', 'turns:=15', '-p', 'max_points_per_region:=12')
-        assert _wait_for(log, '15 turns done', 60), log.read_text()
+        cur, log = graph.curiosity('id', '-p', 'seed:=7', '-p', 'preset:=experiment1',
+                                   '-p', 'turns:=0', '-p', 'max_points_per_region:=12')
+        assert _wait_for(early_log, ', 15 turns recorded', 60), early_log.read_text()
         late, late_log = graph.recorder('late', '-p', 'bag_root:=late', *every)
-        for log in (early_log, late_log):          # every turn reached both recorders
-            assert _wait_for(log, 'recording run', 20), log.read_text()
-            assert _wait_for(log, ', 15 turns recorded', 20), log.read_text()
+        assert _wait_for(late_log, r'recording run .* \d+ messages held so far', 20), \
+            late_log.read_text()
+        assert _stop([cur]) == [0], log.read_text()
+        for proc in (early, late):               # each closes its bag by itself
+            assert proc.wait(timeout=30) == 0
     finally:
         codes = graph.stop()
     assert codes == [0] * len(codes)
+    turns = []
     for log in (early_log, late_log):
+        assert 'ended: the curiosity node left the graph after' in log.read_text()
         run = _run_info(log, tmp_path)
         assert re.fullmatch(r'\d{8}T\d{6}Z_experiment1_s7', run.run_id), run.run_id
         assert run.info['preset'] == 'experiment1' and run.info['seed'] == '7'
         assert run.info['parameters']['max_points_per_region'] == 12
         assert run.info['parameters']['seed'] == 7
-        assert [t.index for t in run.turns()] == list(range(15))
+        turns.append([t.index for t in run.turns()])
+    assert len(turns[0]) >= 15 and turns[0] == turns[1] == list(range(len(turns[0])))
     assert _run_info(early_log, tmp_path).run_id == _run_info(late_log, tmp_path).run_id
 
 

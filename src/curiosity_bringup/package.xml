@@ -20,6 +20,13 @@
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- launch/*.launch.xml under a real ROS 2 (this venv's ros2 launch is tools/ros2cli's) -->
+  <exec_depend>ros2launch</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <!-- dask and distributed (the sweep's jobs option, a Dask cluster) have no rosdep key: pip,
+       ros2_ws/requirements.txt. -->
 
   <test_depend>ament_flake8</test_depend>
   <test_depend>ament_pep257</test_depend>

@@ -1,4 +1,6 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+from glob import glob
+
 from setuptools import find_packages, setup
 
 package_name = 'curiosity_bringup'
@@ -10,6 +12,10 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
+        # `ros2 launch curiosity_bringup experiment.launch.xml` (docs/launch.md)
+        ('share/' + package_name + '/launch', sorted(glob('launch/*.launch.xml'))),
+        # the presets' perception and wac parameters that the launch file reads
+        ('share/' + package_name + '/config', sorted(glob('config/*.yaml'))),
     ],
     install_requires=['setuptools', 'PyYAML'],
     zip_safe=True,

@@ -10,6 +10,7 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>curiosity_msgs</exec_depend>
   <exec_depend>curiosity_common</exec_depend>
+  <exec_depend>curiosity_bag</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -24,6 +24,8 @@ setup(
     entry_points={
         'console_scripts': [
             'wac = grounding.node:main',
+            'evaluate = grounding.cli:evaluate_main',
+            'categories = grounding.cli:categories_main',
         ],
     },
 )

@@ -15,6 +15,10 @@ and latches it on /curiosity/run_info, where a recorder finds it whenever it sta
 `resume_from` (a run's bag folder) it first re-derives the run's state from the recorded turns
 (curiosity_core.resume) and then goes on for `turns` more turns.
 
+After its `turns` (0: until stopped) the node ends by itself, exit code 0: it sets `done`, and
+run_node stops it as on Ctrl-C (drain: the final snapshot, every subscriber's acknowledgement).
+It logs one line every `log_every_n_turns` turns (progress_line).
+
 The turn loop runs in a thread of its own and waits on futures that the spinning executor
 completes, so callbacks (the pose, action and service responses) are never blocked.
 """
@@ -43,6 +47,7 @@ from curiosity_msgs.action import ExecuteMotion
 from curiosity_msgs.msg import (InterestTree, InterestTreeUpdate, MotorCommand, Observation,
                                 RobotPose, RunInfo, Turn)
 from curiosity_msgs.srv import Perceive
+from rcl_interfaces.msg import ParameterDescriptor
 import rclpy
 from rclpy.duration import Duration
 from rclpy.event_handler import PublisherEventCallbacks
@@ -51,6 +56,15 @@ from sensor_msgs.msg import Image
 
 # How long, at shutdown, the turn data waits for its subscribers' acknowledgements.
 ACK_TIMEOUT_S = 10.0
+
+
+def progress_line(count, turns, record):
+    """Return the log line of a turn: count is its number in this run, from 1; turns 0 = open."""
+    of = f'/{turns}' if turns else ''
+    seen = 'object seen' if record.object_present else 'nothing seen'
+    return (f'turn {count}{of}: goal ({record.goal[0]:.1f}\u00b0, {record.goal[1]:.0f} mm), '
+            f'{seen}, category {record.category_id}, competence {record.competence:.3f}, '
+            f'{record.region_count} categories')
 
 
 class CuriosityNode(Node):
@@ -87,6 +101,17 @@ class CuriosityNode(Node):
         self.service_timeout = p['service_timeout_s']
         self.return_to_centre = p['return_to_centre']
         self._stop = threading.Event()
+        self.done = threading.Event()       # set after the last turn: run_node then stops us
+        # Not part of the run's identity (RunInfo), and may change while the node runs.
+        self.declare_parameter('log_every_n_turns', 1, ParameterDescriptor(
+            description='log a progress line every n-th turn (and after the last); 0 = none',
+            integer_range=int_range(0, 10**7)))
+        # A launch starts every node at once: without this, a wac whose start-up is slower than
+        # the loop's misses the first turns (its turn subscription is volatile).
+        self.declare_parameter('wait_for_turn_subscribers', 0, ParameterDescriptor(
+            description='before the first turn, wait until /curiosity/turn has this many '
+            'subscribers (e.g. 2: the recorder and wac); 0 = start at once',
+            read_only=True, integer_range=int_range(0, 100)))
         self._seen_bridge = False
         self._pose_subscription = self.create_subscription(
             RobotPose, POSE_TOPIC, self._on_pose, 10)
@@ -127,6 +152,10 @@ class CuriosityNode(Node):
             f'{self.run_info.run_id}: {self.config.split_rule} split, '
             f'{self.config.competence} competence; published the interest tree at turn 0; '
             f'waiting for the bridge on {POSE_TOPIC} and {EXECUTE_MOTION_ACTION}')
+        more = ' more' if resumed else ''
+        self.get_logger().info(
+            f'will run {self.turns}{more} turns and exit' if self.turns else
+            'will run until stopped (turns 0): Ctrl-C ends the run')
         self._thread = threading.Thread(target=self._run, name='curiosity-loop', daemon=True)
         self._thread.start()
 
@@ -231,10 +260,13 @@ class CuriosityNode(Node):
         return done.is_set()
 
     def _wait_for_peers(self):
-        for what, ready in ((f'the bridge action {EXECUTE_MOTION_ACTION}',
-                             self._motion.server_is_ready),
-                            (f'the perception service {PERCEIVE_SERVICE}',
-                             self._perceive.service_is_ready)):
+        wanted = self.get_parameter('wait_for_turn_subscribers').value
+        peers = [(f'the bridge action {EXECUTE_MOTION_ACTION}', self._motion.server_is_ready),
+                 (f'the perception service {PERCEIVE_SERVICE}', self._perceive.service_is_ready)]
+        if wanted:
+            peers.append((f'{wanted} subscribers of {TURN_TOPIC} (wait_for_turn_subscribers)',
+                          lambda: self.count_subscribers(TURN_TOPIC) >= wanted))
+        for what, ready in peers:
             waited = 0.0
             while not ready():
                 if self._stop.wait(0.5):
@@ -246,8 +278,9 @@ class CuriosityNode(Node):
                         f'(discovery range {scope}): is that node started, in a shell with '
                         'the same ROS_DOMAIN_ID?')
                 waited += 0.5
-        self.get_logger().info(f'{EXECUTE_MOTION_ACTION} and {PERCEIVE_SERVICE} are up: '
-                               'starting the loop')
+        self.get_logger().info(f'{EXECUTE_MOTION_ACTION} and {PERCEIVE_SERVICE} are up'
+                               + (f', {TURN_TOPIC} has {wanted} subscribers' if wanted else '')
+                               + ': starting the loop')
         return True
 
     def _run(self):
@@ -259,14 +292,23 @@ class CuriosityNode(Node):
                 record = self.loop.turn()
                 if record is not None:
                     self._publish(record, last=done + 1 == self.turns)
+                    self._log_turn(done + 1, record)
                 done += 1
             if not self._stop.is_set():
                 self.get_logger().info(
                     f'{done} turns done ({self.loop.failed} failed), '
-                    f'{len(self.agent.tree.leaves)} categories')
+                    f'{len(self.agent.tree.leaves)} categories; exiting')
+                self.done.set()
         except Exception as error:  # noqa: B902 - a shutdown mid-wait must not print a trace
             if not self._stop.is_set() and rclpy.ok():
                 self.get_logger().error(f'turn loop stopped: {error!r}')
+
+    def _log_turn(self, count, record):
+        every = self.get_parameter('log_every_n_turns').value
+        # A failed turn has its warning line already (_publish).
+        if every and record.status == Turn.STATUS_OK and (count % every == 0
+                                                          or count == self.turns):
+            self.get_logger().info(progress_line(count, self.turns, record))
 
     def _execute_once(self, goal):
         request = ExecuteMotion.Goal(command=MotorCommand(rotation_deg=float(goal[0]),

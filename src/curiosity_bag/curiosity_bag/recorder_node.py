@@ -17,6 +17,14 @@ versions and git revision, and the arena's identity (its layout file, SHA-256 an
 from the bridge's latched /cozmo/arena: when that comes after the bag opened, metadata.yaml gets
 it at its next rewrite (a split, the close). One recorder process records one run.
 
+The run's end (RunEnd): its last turn (RunInfo.turns_requested turns recorded) and the tree
+snapshot of that turn are recorded, or the run's curiosity node left the graph (its RunInfo
+publisher unmatched). From then on no more ground truth is recorded (the bridge streams it for
+every camera frame; only a late one of a turn's own frame is still taken), and with
+`close_at_run_end` (default) the recorder closes the bag and exits 0, through run_node as on
+Ctrl-C (drain, then finish). The experiment runner sets it false: it asks wac for its evaluation
+after the last turn and wants it in the bag, then stops the recorder itself.
+
 Crash safety comes from curiosity_bag.bag_writer (every message flushed, files split every
 `split_turns` turns or `split_bytes` bytes) and curiosity_bag.recovery (the reindex command).
 """
@@ -24,6 +32,7 @@ Crash safety comes from curiosity_bag.bag_writer (every message flushed, files s
 import datetime
 import json
 import pathlib
+import threading
 import time
 
 from curiosity_bag.bag_layout import bag_topics, curiosity_typestore, TOPICS
@@ -39,6 +48,7 @@ from curiosity_common.topics import (ARENA_TOPIC, FRAME_TOPIC, GROUND_TRUTH_TOPI
 from curiosity_msgs.msg import (Arena, GroundTruth, InterestTree, InterestTreeUpdate, Observation,
                                 RunInfo, Turn)
 from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
@@ -62,6 +72,71 @@ TURN_DATA_TOPICS = (FRAME_TOPIC, OBSERVATION_TOPIC, TREE_UPDATE_TOPIC)
 # the bridge's ground-truth stream) came for DRAIN_QUIET_S, at most DRAIN_TIMEOUT_S.
 DRAIN_QUIET_S = 0.5
 DRAIN_TIMEOUT_S = 5.0
+
+
+class RunEnd:
+    """
+    Whether the run being recorded is over, from what the recorder takes in (no ROS here).
+
+    Over when every requested turn (distinct indices: a resumed run's go on from its parent's)
+    and a snapshot of the last of them are in, or when the run's curiosity node left. A run of
+    turns 0 (until stopped) ends only by the node leaving.
+    """
+
+    def __init__(self):
+        self.turns_requested = None         # from the RunInfo; None before it came
+        self.turn_indices = set()
+        self.turn_frames = set()            # Turn.frame_index of every recorded turn
+        self.last_snapshot = -1             # the latest turn_index of a snapshot
+        self.reason = None                  # why the run ended, once it did
+        self.truth_dropped = 0              # ground truth not recorded after the end
+
+    @property
+    def ended(self):
+        """Return True once the run is over."""
+        return self.reason is not None
+
+    def on_run_info(self, turns_requested):
+        """Take the run's turns_requested; return the end's reason if the run is now over."""
+        if self.turns_requested is None:
+            self.turns_requested = int(turns_requested)
+        return self._check()
+
+    def on_turn(self, index, frame_index):
+        """Take a recorded Turn; return the end's reason if the run is now over."""
+        self.turn_indices.add(int(index))
+        self.turn_frames.add(int(frame_index))
+        return self._check()
+
+    def on_snapshot(self, turn_index):
+        """Take a recorded snapshot; return the end's reason if the run is now over."""
+        self.last_snapshot = max(self.last_snapshot, int(turn_index))
+        return self._check()
+
+    def on_publisher_left(self):
+        """Take the curiosity node's leaving (after its RunInfo came); return the reason."""
+        if self.ended or self.turns_requested is None:
+            return None
+        done = len(self.turn_indices)
+        of = f' of {self.turns_requested}' if self.turns_requested else ''
+        self.reason = f'the curiosity node left the graph after {done}{of} turns'
+        return self.reason
+
+    def keep_ground_truth(self, frame_index):
+        """Return whether to record a GroundTruth: all before the end, a turn's own after."""
+        if not self.ended or int(frame_index) in self.turn_frames:
+            return True
+        self.truth_dropped += 1
+        return False
+
+    def _check(self):
+        n = self.turns_requested
+        if self.ended or not n or len(self.turn_indices) < n or \
+                self.last_snapshot < max(self.turn_indices):
+            return None
+        self.reason = (f'its {n} turns and the tree after the last (turn '
+                       f'{max(self.turn_indices)}) are recorded')
+        return self.reason
 
 
 def _qos(depth, transient_local):
@@ -116,6 +191,10 @@ class RecorderNode(Node):
             ('log_every_s', 5.0, 'seconds between two progress lines (latest tree, turns '
              'recorded; the first is always logged)',
              {'floating_point_range': float_range(0.0, 3600.0)}),
+            ('close_at_run_end', True, "close the bag and exit 0 when the run ended (its "
+             "last turn and final tree recorded, or its curiosity node gone); false: record "
+             "on until stopped (the experiment runner: wac's evaluation comes after the "
+             'turns); either way no more ground truth after the end', {}),
         ]
         for name, default, description, extra in specs:
             self.declare_parameter(name, default, ParameterDescriptor(
@@ -139,10 +218,13 @@ class RecorderNode(Node):
         self.arena = None                # the bridge's Arena, once it came
         self._held = []                  # (topic, stamp ns, data) before the bag is open
         self._last_log = None
+        self.run_end = RunEnd()
+        self.done = threading.Event()    # the run ended and the bag is to close (run_node)
+        events = {RUN_INFO_TOPIC: SubscriptionEventCallbacks(matched=self._on_run_info_matched)}
         self._subscriptions = [
             self.create_subscription(MESSAGE_CLASSES[msgtype], topic,
                                      lambda data, t=topic: self._on_message(t, data),
-                                     _qos(*profile), raw=True)
+                                     _qos(*profile), raw=True, event_callbacks=events.get(topic))
             for topic, (msgtype, profile) in TOPICS.items()]
         self.get_logger().info(
             f"recorder up; recording {', '.join(TOPICS)} into {self.p['bag_root']}/<run-id> "
@@ -196,18 +278,31 @@ class RecorderNode(Node):
 
     def _on_message(self, topic, data):
         stamp = self.get_clock().now().nanoseconds
-        if topic != GROUND_TRUTH_TOPIC:
+        if topic == GROUND_TRUTH_TOPIC:
+            # Only after the end is a GroundTruth decoded: 15 a second while the bridge streams.
+            if self.run_end.ended and not self.run_end.keep_ground_truth(
+                    deserialize_message(data, GroundTruth).frame_index):
+                return
+        else:
             self.run_messages += 1
+        ended = None
         if topic == TURN_TOPIC:
             self.turns += 1
+            turn = deserialize_message(data, Turn)
+            self._log_progress(turn)
+            ended = self.run_end.on_turn(turn.index, turn.frame_index)
         elif topic == TREE_TOPIC:
             self.snapshots += 1
-        if topic == TURN_TOPIC:
-            self._log_progress(data)
+            ended = self.run_end.on_snapshot(deserialize_message(data, InterestTree).turn_index)
         elif topic == RUN_INFO_TOPIC:
-            self._on_run_info(deserialize_message(data, RunInfo))
+            ended = self._on_run_info(deserialize_message(data, RunInfo))
         elif topic == ARENA_TOPIC:
             self._on_arena(deserialize_message(data, Arena))
+        self._store(topic, stamp, data)
+        if ended:
+            self._on_run_end(ended)
+
+    def _store(self, topic, stamp, data):
         if self.writer is None:
             self._held.append((topic, stamp, data))
             if self.run is not None and not self.failed:
@@ -224,10 +319,27 @@ class RecorderNode(Node):
     def _on_run_info(self, run):
         if self.run is None:
             self.run = run
-        elif run.run_id != self.run.run_id:
+            return self.run_end.on_run_info(run.turns_requested)
+        if run.run_id != self.run.run_id:
             self.get_logger().warning(
                 f'run {run.run_id} started while recording {self.run.run_id}: one recorder '
                 'records one run; start another recorder for it')
+        return None
+
+    def _on_run_info_matched(self, info):
+        if info.current_count == 0 and self.run is not None:
+            ended = self.run_end.on_publisher_left()
+            if ended:
+                self._on_run_end(ended)
+
+    def _on_run_end(self, reason):
+        closing = ('closing the bag' if self.p['close_at_run_end'] else
+                   'recording on until stopped (close_at_run_end false), without more ground '
+                   'truth')
+        self.get_logger().info(f'run {self.run.run_id} ended: {reason}; {self.turns} turns '
+                               f'recorded; {closing}')
+        if self.p['close_at_run_end']:
+            self.done.set()
 
     def _on_arena(self, arena):
         if self.arena is not None and arena.sha256 != self.arena.sha256:
@@ -240,12 +352,11 @@ class RecorderNode(Node):
             # Written into metadata.yaml at the next split or at the close.
             self.writer.custom_data.update(arena_custom_data(arena))
 
-    def _log_progress(self, data):
+    def _log_progress(self, turn):
         now = time.monotonic()
         if self._last_log is not None and now - self._last_log < self.p['log_every_s']:
             return
         self._last_log = now
-        turn = deserialize_message(data, Turn)
         self.get_logger().info(f'turn {turn.index}: {turn.region_count} categories; '
                                f'{self.snapshots} tree snapshots, {self.turns} turns recorded')
 
@@ -279,8 +390,10 @@ class RecorderNode(Node):
         except OSError as error:
             self._fail(f'closing {self.writer.bag_dir}: {error}')
         counts = self.writer.counts.get(TURN_TOPIC, 0)
+        dropped = self.run_end.truth_dropped
+        after = f'; {dropped} ground truths after the run\'s end not recorded' if dropped else ''
         return (f'{self.turns} turns, {self.snapshots} snapshots; {counts} turns in '
-                f'{self.writer.bag_dir}')
+                f'{self.writer.bag_dir}{after}')
 
 
 def main(args=None):

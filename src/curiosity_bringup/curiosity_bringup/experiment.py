@@ -7,6 +7,9 @@ with its log in the run folder, on a ROS_DOMAIN_ID of its own with discovery kep
 shows the progress from /curiosity/turn; after the last turn asks /grounding/evaluate (when the
 wac node serves it); stops every process it started by pid (SIGINT, then SIGTERM and SIGKILL
 after a time-out), also on Ctrl-C; then writes the report from the bag and prints where it is.
+The curiosity node exits 0 by itself after its last turn (taken as the run's end, not a
+failure) and runs without its line per turn (log_every_n_turns 0); the recorder runs with
+close_at_run_end false, so that the evaluation asked after the turns reaches the bag.
 `--all` runs the paper's four presets in a row and writes their comparison; `--layout` picks the
 arena (a file or a shipped name); `--set NODE.NAME=VALUE` sets one node's parameter.
 """
@@ -33,6 +36,9 @@ STOP_TIMEOUT_S = 10.0       # SIGINT -> SIGTERM
 KILL_TIMEOUT_S = 3.0        # SIGTERM -> SIGKILL
 SUBSCRIBER_TIMEOUT_S = 30.0
 EVALUATE_TIMEOUT_S = 30.0
+# The curiosity node exits 0 by itself after its last turn, once its subscribers (this runner's
+# too) acknowledged every turn: the last ones may still wait in this runner's queue.
+LAST_TURNS_TIMEOUT_S = 10.0
 
 
 class Interrupted(Exception):
@@ -241,7 +247,7 @@ class Runner:
         if self.interrupts:
             raise Interrupted()
         for name, code in processes.exited().items():
-            if name not in allowed:
+            if name not in allowed or code != 0:
                 raise RuntimeError(f'{name} exited with code {code} before the run ended; its '
                                    f'log ({processes.logs / (name + ".log")}) ends with:\n'
                                    + tail(processes.logs / f'{name}.log'))
@@ -298,9 +304,17 @@ class Runner:
                 self._start(processes, name, planned[name])
             result['pids'] = {n: p.pid for n, p in processes.procs.items()}
             last_change, last_count = time.monotonic(), 0
+            curiosity_ended = None
             while progress.last_index + 1 < plan.turns:
                 executor.spin_once(timeout_sec=0.1)
-                self._check(processes)
+                if curiosity_ended is None and processes.exited().get('curiosity') == 0:
+                    curiosity_ended = time.monotonic()     # after its turns: see below
+                self._check(processes, allowed=('curiosity',) if curiosity_ended else ())
+                if curiosity_ended and time.monotonic() - curiosity_ended > LAST_TURNS_TIMEOUT_S:
+                    raise RuntimeError(
+                        f'curiosity exited (code 0) after {progress.count} of {plan.turns} '
+                        'turns reached this runner; its log ends with:\n'
+                        + tail(plan.logs / 'curiosity.log'))
                 progress.tick('waiting for the first turn (the nodes are starting) ...')
                 if progress.count != last_count:
                     last_change, last_count = time.monotonic(), progress.count
@@ -351,6 +365,17 @@ class Runner:
         return self._finish(plan, result)
 
     def _start(self, processes, name, argv):
+        if name == 'recorder' and argv[:4] == ['ros2', 'run', 'curiosity_bag', 'recorder']:
+            # The recorder closes its bag at the run's end by default; this runner keeps it
+            # open for wac's evaluation, which it asks for after the last turn, and stops it.
+            at = argv.index('--ros-args') + 1
+            argv = argv[:at] + ['-p', 'close_at_run_end:=false'] + argv[at:]
+        elif name == 'curiosity' and '--ros-args' in argv:
+            # This runner shows the progress; a log line per turn costs the loop ~3 ms (rclpy
+            # inspects the caller's frame for each line). --set curiosity.log_every_n_turns=N,
+            # later in argv, still turns them on.
+            at = argv.index('--ros-args') + 1
+            argv = argv[:at] + ['-p', 'log_every_n_turns:=0'] + argv[at:]
         print(f'  start {name}: {" ".join(argv)}  (pid {processes.start(name, argv)})')
 
     def _wait_graph(self, processes, executor, ready, timeout=SUBSCRIBER_TIMEOUT_S):

@@ -84,6 +84,7 @@ class Grounder:
         self.parameters = parameters or GroundingParameters()
         self.lexicon = lexicon if lexicon is not None else Lexicon()
         self.tree = None
+        self.bounds = {}                    # category id -> (lower, upper) motor bounds
         self.vector_length = None           # the run's length, once fixed
         self.turns_dropped = 0              # kept turns of another length dropped at fixing
         self.redeliveries = 0               # identical turns ignored
@@ -173,8 +174,13 @@ class Grounder:
 
         Raises CategoryTreeError (keeping the previous tree) when it is not a tree.
         """
-        self.tree = CategoryTree(regions, turn_index)
-        return self.tree.category_ids
+        tree = CategoryTree(regions, turn_index)
+        self.tree, self.bounds = tree, _leaf_bounds(regions)
+        return tree.category_ids
+
+    def truth_of_turn(self, turn_index):
+        """Return the object in view at a turn's frame (None: no ground truth for it)."""
+        return self._truth.get(self._frames.get(int(turn_index), -1))
 
     @property
     def categories(self):
@@ -283,3 +289,16 @@ class Grounder:
         result.turn_index = self.tree.turn_index
         result.missing_exemplars = self.missing_exemplars()
         return result
+
+
+def _leaf_bounds(regions):
+    """Return {category id: (lower bounds, upper bounds)} of the leaves that carry bounds."""
+    out = {}
+    for region in regions:
+        get = region.get if isinstance(region, dict) else \
+            (lambda name, default=None, r=region: getattr(r, name, default))
+        lower, upper = get('lower_bounds', None), get('upper_bounds', None)
+        if get('is_leaf', False) and lower is not None and upper is not None:
+            out[int(get('category_id'))] = (tuple(float(v) for v in lower),
+                                            tuple(float(v) for v in upper))
+    return out

@@ -12,6 +12,12 @@ changed. Serves /grounding/classify (curiosity_msgs/srv/Classify), /grounding/la
 (curiosity_msgs/srv/LabelCategory) and /grounding/evaluate (std_srvs/srv/Trigger: the Markdown
 report in its message, the JSON on /grounding/evaluation). The words are published, latched, as
 JSON on /grounding/lexicon (so a recorded run keeps them) and kept in `lexicon_file` if given.
+/grounding/categories (std_srvs/srv/Trigger) answers the table of the current categories (id,
+word, motor region, exemplars, majority object: grounding.categories), to pick ids to label.
+
+With `bag:=bags/<run-id>` the node serves a recorded run instead: it loads the bag's turns,
+ground truth, final tree and words (grounding.bag_input) before serving, and follows no run
+topic (a wac started after the run, or on another machine, gets the run whole).
 
 The algorithms live in grounding.grounder / wac / evaluation / lexicon; this file only adapts
 them to ROS. Bad input gets success false and a message naming the fault; nothing changes.
@@ -27,6 +33,8 @@ import json
 import pathlib
 import sys
 import time
+
+from curiosity_bag.errors import BagError
 
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.parameters import float_range, int_range
@@ -44,13 +52,16 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
+from .bag_input import load_bag
+from .categories import category_rows, render_categories
 from .category_tree import CategoryTreeError
+from .cli import CATEGORIES_SERVICE
 from .grounder import Grounder, GroundingParameters
 from .lexicon import Lexicon, LexiconError
+from .options import CHOICES, RANGES
 from .repeats import RepeatFilter
 from .report import render_markdown
-from .wac import (CALIBRATIONS, check_C_grid, check_choice, CONFIDENCES, NEGATIVES,
-                  NotTrainedError, SELECT_C)
+from .wac import check_C_grid, check_choice, NotTrainedError
 
 # The bridge publishes ground truth per frame, reliable; a deeper queue here than its 50, so a
 # retraining wac does not lose frames' truths.
@@ -59,9 +70,8 @@ GROUND_TRUTH_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
 
 TUNABLE = ('negative_ratio', 'min_exemplars', 'test_fraction', 'seed', 'C', 'scale_features',
            'select_C', 'C_grid', 'cv_folds', 'negatives', 'confidence', 'calibration')
-# The string parameters whose value must be one of a list (rclpy's descriptors cannot say so).
-CHOICES = {'select_C': SELECT_C, 'negatives': NEGATIVES, 'confidence': CONFIDENCES,
-           'calibration': CALIBRATIONS}
+# The string parameters whose value must be one of a list (rclpy's descriptors cannot say so)
+# are grounding.options.CHOICES; the numbers' ranges grounding.options.RANGES.
 
 
 class WacNode(Node):
@@ -81,43 +91,66 @@ class WacNode(Node):
         self._lexicon_pub = self.create_publisher(String, LEXICON_TOPIC, LATCHED_QOS)
         self._evaluation_pub = self.create_publisher(String, EVALUATION_TOPIC,
                                                      LATCHED_QOS)
-        self._turns = self.create_subscription(Turn, TURN_TOPIC, self._on_turn, TURN_QOS)
         self._tree_state = TreeState()
         self._tree_built = None          # the TreeState.changes the grounder's tree is of
         self._tree_gap_warned = False
-        self._trees = self.create_subscription(
-            InterestTree, TREE_TOPIC, self._on_tree, LATCHED_QOS)
-        self._tree_updates = self.create_subscription(
-            InterestTreeUpdate, TREE_UPDATE_TOPIC, self._on_tree_update, TURN_QOS)
-        self._truth = self.create_subscription(
-            GroundTruth, GROUND_TRUTH_TOPIC, self._on_ground_truth, GROUND_TRUTH_QOS)
+        bag = self.get_parameter('bag').value
+        if bag:
+            following = self._load_bag(bag, lexicon_given=bool(
+                self.get_parameter('lexicon_file').value))
+        else:
+            following = 'following /curiosity/turn and /curiosity/interest_tree(_update)'
+            self._turns = self.create_subscription(Turn, TURN_TOPIC, self._on_turn, TURN_QOS)
+            self._trees = self.create_subscription(
+                InterestTree, TREE_TOPIC, self._on_tree, LATCHED_QOS)
+            self._tree_updates = self.create_subscription(
+                InterestTreeUpdate, TREE_UPDATE_TOPIC, self._on_tree_update, TURN_QOS)
+            self._truth = self.create_subscription(
+                GroundTruth, GROUND_TRUTH_TOPIC, self._on_ground_truth, GROUND_TRUTH_QOS)
         self.create_service(Classify, CLASSIFY_SERVICE, self._classify)
         self.create_service(LabelCategory, LABEL_CATEGORY_SERVICE, self._label)
         self.create_service(Trigger, EVALUATE_SERVICE, self._evaluate)
+        self.create_service(Trigger, CATEGORIES_SERVICE, self._categories)
         self._publish_lexicon()
         self.get_logger().info(
-            f'wac up; following /curiosity/turn and /curiosity/interest_tree(_update); '
-            f'{len(lexicon)} words; serving /grounding/classify, /grounding/label_category, '
-            f'/grounding/evaluate')
+            f'wac up; {following}; {len(self.grounder.lexicon)} words; serving '
+            f'/grounding/classify, /grounding/label_category, /grounding/evaluate, '
+            f'{CATEGORIES_SERVICE}')
+
+    def _load_bag(self, bag, lexicon_given):
+        """Feed the grounder a recorded run; return what the start-up line says of it."""
+        try:
+            loaded = load_bag(bag, self.grounder)
+        except (BagError, ValueError) as error:
+            raise ValueError(f"parameter 'bag': {error}") from None
+        for note in loaded.notes:
+            self.get_logger().warning(f'{bag}: {note}')
+        self.turns_ignored, self.turns_rejected = loaded.turns_ignored, loaded.turns_rejected
+        words = ''
+        if loaded.lexicon is not None and len(loaded.lexicon) and not lexicon_given:
+            self.grounder.lexicon = loaded.lexicon
+            words = f', its {len(loaded.lexicon)} recorded words'
+        return (f'serving the recorded run {loaded.summary()}{words}; following no run '
+                'topic')
 
     # -- parameters ---------------------------------------------------------------------------
 
     def _declare_parameters(self):
         self.declare_parameter('negative_ratio', 1.0, ParameterDescriptor(
             description='negatives sampled per positive exemplar, nearest categories first',
-            floating_point_range=float_range(0.1, 50.0)))
+            floating_point_range=float_range(*RANGES['negative_ratio'])))
         self.declare_parameter('min_exemplars', 2, ParameterDescriptor(
             description='a category with fewer exemplars gets no classifier',
-            integer_range=int_range(1, 1000)))
+            integer_range=int_range(*RANGES['min_exemplars'])))
         self.declare_parameter('test_fraction', 0.2, ParameterDescriptor(
             description="share of each category's exemplars held out by the evaluation",
-            floating_point_range=float_range(0.05, 0.5)))
+            floating_point_range=float_range(*RANGES['test_fraction'])))
         self.declare_parameter('seed', 0, ParameterDescriptor(
             description='seed of every random choice (negatives, split, shuffled baseline)',
-            integer_range=int_range(0, 2**31 - 1)))
+            integer_range=int_range(*RANGES['seed'])))
         self.declare_parameter('C', 1.0, ParameterDescriptor(
             description='inverse L2 regularisation strength of each logistic regression',
-            floating_point_range=float_range(1e-4, 1e4)))
+            floating_point_range=float_range(*RANGES['C'])))
         defaults = GroundingParameters()
         self.declare_parameter('scale_features', defaults.scale_features, ParameterDescriptor(
             description='standardise the features (one scaler over the training rows) before '
@@ -131,7 +164,7 @@ class WacNode(Node):
         self.declare_parameter('cv_folds', defaults.cv_folds, ParameterDescriptor(
             description="folds of the cross-validations (select_C 'cv', confidence "
                         "'calibrated'); fewer when a class has fewer rows",
-            integer_range=int_range(2, 20)))
+            integer_range=int_range(*RANGES['cv_folds'])))
         self.declare_parameter('negatives', defaults.negatives, ParameterDescriptor(
             description="where negatives come from: 'rings' = nearest categories first (the "
                         "paper), 'all' = uniformly from every other category, 'mix' = half "
@@ -147,6 +180,11 @@ class WacNode(Node):
         self.declare_parameter('lexicon_file', '', ParameterDescriptor(
             description='JSON (or YAML) file the words are loaded from at start and saved to '
                         'after each label; empty = words kept in memory and on the topic only',
+            read_only=True))
+        self.declare_parameter('bag', '', ParameterDescriptor(
+            description="a run's bag folder (bags/<run-id>) to serve instead of the live "
+                        'topics: its turns, ground truth, final tree and (without '
+                        'lexicon_file) words are loaded at start; empty = follow the run live',
             read_only=True))
 
     @staticmethod
@@ -345,6 +383,14 @@ class WacNode(Node):
             f'categories, paper-style exact {result.paper_exact_hits}/'
             f'{len(result.paper_table)}, exact accuracy {exact}')
         response.success, response.message = True, report
+        return response
+
+    def _categories(self, request, response):
+        self._sync_tree()
+        tree = self.grounder.tree
+        response.message = render_categories(category_rows(self.grounder),
+                                             None if tree is None else tree.turn_index)
+        response.success = True
         return response
 
     def finish(self):

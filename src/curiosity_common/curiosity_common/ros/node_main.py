@@ -13,6 +13,9 @@ turns, less CPU per callback (experiment 2, 800 turns: 21.7 -> 24.5 turns/s). Op
 calls it experimental.
 
 A node class may define, each optional:
+    done             a threading.Event the node sets when its work is over (the curiosity node
+                     after its last turn, the recorder when the run it records ended): the node
+                     then stops as on Ctrl-C, drain and finish included, with exit code 0;
     drain(executor)  runs after the stop request, while the context is still valid (e.g. the
                      bridge lets a running motion abort and its result go out);
     finish()         returns a one-line account for the shutdown line ('' for none).
@@ -61,8 +64,9 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
             executor_class = EventsExecutor
         executor = executor_class()
         executor.add_node(node)
+        done = getattr(node, 'done', None) or threading.Event()
         # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
-        while rclpy.ok() and not asked_to_stop.is_set():
+        while rclpy.ok() and not asked_to_stop.is_set() and not done.is_set():
             executor.spin_once(timeout_sec=period_s)
         if hasattr(node, 'drain'):
             node.drain(executor)
