@@ -10,7 +10,6 @@ import json
 import re
 import subprocess
 import sys
-import time
 
 from conftest import ROOT
 from procs import wait_for_log as _wait_for, stop_processes as _stop
@@ -50,8 +49,8 @@ def test_live_loop_then_replay(ros_env, tmp_path):
              '-p', 'service_timeout_s:=1.0', '-p', 'retries:=0'],
             env=ros_env, stdout=live_log.open('w'), stderr=subprocess.STDOUT))
         assert _wait_for(live_log, rf'{TURNS} turns done \(3 failed\)', 40), live_log.read_text()
-        time.sleep(0.5)                                   # the last messages reach the recorder
-        live_codes = _stop(procs[1:])
+        # It exits by itself after its turns (no signal while Python finalises: exit -2).
+        live_codes = [procs[1].wait(timeout=60)]
         peer_codes = _stop(procs[:1])
     finally:
         _stop(procs)

@@ -137,6 +137,8 @@ def test_a_run_is_annotated_and_served_to_foxglove(ros_env, tmp_path, ros_contex
         turn_channel = client.channel('/curiosity/turn', timeout=10)
         assert turn_channel['schemaName'] == 'curiosity_msgs/msg/Turn'
         assert 'MSG: curiosity_msgs/MotorCommand' in turn_channel['schema']
+        # curiosity exits by itself after its turns: no signal while Python finalises it.
+        procs[-1].wait(timeout=60)
     finally:
         codes = stop_processes(procs)
         if client is not None:

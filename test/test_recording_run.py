@@ -84,8 +84,14 @@ def _run(graph, name, params, turns, recorder=True, recorder_params=()):
     cur, log = graph.curiosity(name, *params, '-p', f'turns:={turns}')
     # The fake peers answer ~60 turns/s here; the limit leaves room for a loaded CI machine.
     assert _wait_for(log, rf'{turns} turns done', 120), log.read_text()
-    time.sleep(0.5)                                    # the last messages reach the recorder
-    codes = _stop([cur] + ([rec[0]] if rec else []))
+    # curiosity exits by itself after its turns, and a recorder then closes its bag by itself
+    # (unless close_at_run_end is false): neither gets a signal while it exits, where Python's
+    # finalisation would take a SIGINT as a kill (exit code -2).
+    codes = [cur.wait(timeout=60)]
+    if rec and 'close_at_run_end:=false' in ' '.join(recorder_params):
+        codes += _stop([rec[0]])
+    elif rec:
+        codes.append(rec[0].wait(timeout=60))
     _stop([peers])
     assert codes == [0] * len(codes), log.read_text()
     if rec is None:

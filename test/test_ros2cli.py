@@ -325,7 +325,8 @@ def test_interface_show_list_and_proto():
         '\tbuiltin_interfaces/Time stamp', '\t\tint32 sec', '\t\tuint32 nanosec',
         '\tstring frame_id']
     goal = lines.index(next(x for x in lines if x.startswith('MotorCommand goal')))
-    assert lines[goal + 1:goal + 3] == ['\tfloat64 rotation_deg', '\tfloat64 distance_mm']
+    # Nested types lose their comments but, as in jazzy's ros2cli, keep a trailing comment's '#'.
+    assert lines[goal + 1:goal + 3] == ['\tfloat64 rotation_deg  #', '\tfloat64 distance_mm   #']
     # --no-comments as jazzy's ros2cli prints it: a trailing comment's '#' stays behind
     # (ros2/ros2cli#769; test_ros2cli_more.py compares with upstream's own output).
     bare = ros2('interface', 'show', 'curiosity_msgs/msg/Turn', '--no-comments').stdout
