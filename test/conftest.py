@@ -41,7 +41,7 @@ def ros_env():
 
 @pytest.fixture
 def ros_context():
-    """An rclpy context of this process on the tests' domain, without signal handlers."""
+    """Give an rclpy context of this process on the tests' domain, without signal handlers."""
     import rclpy
     from rclpy.context import Context
     from rclpy.signals import SignalHandlerOptions

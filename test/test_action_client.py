@@ -47,7 +47,7 @@ class SlowSends:
 
 @pytest.fixture
 def graph(ros_context):
-    """A Recentre server and a client node, spun by an executor in a thread of their own."""
+    """Run a Recentre server and a client node, spun by an executor in a thread of their own."""
     context = ros_context
     server_node = rclpy.create_node('recentre_server', context=context)
     client_node = rclpy.create_node('recentre_client', context=context)

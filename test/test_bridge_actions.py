@@ -1,7 +1,9 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The bridge's actions across processes over DDS: `ros2 run cozmo_bridge bridge` (the simulator,
-in real time so that a motion lasts long enough to cancel) and this test process as the client.
+The bridge's actions across processes over DDS.
+
+`ros2 run cozmo_bridge bridge` (the simulator, in real time so that a motion lasts long enough
+to cancel) serves them and this test process is the client.
 """
 
 import math
@@ -67,7 +69,7 @@ class Client:
 
 @pytest.fixture(scope='module')
 def bridge(_localhost_dds, tmp_path_factory):
-    """Start the bridge (sim, real time, recentre every 3 turns) and a client; stop both."""
+    """Start a simulated bridge and a client (real time, recentre every 3 turns); stop both."""
     import os
     log_path = tmp_path_factory.mktemp('bridge') / 'bridge.log'
     env = dict(os.environ, PYTHONUNBUFFERED='1')
@@ -274,7 +276,7 @@ def test_layout_with_an_object_inside_the_robot_stops_the_node_at_start(ros_env,
     layout.write_text('objects:\n  - name: cat\n    look: cat\n    bearing_deg: 0\n'
                       '    distance_mm: 0\n    size_mm: [80, 95]\n')
     line = _refused_layout(ros_env, layout)
-    assert f"{layout}:4: objects[0].bearing_deg: " in line, line
+    assert f'{layout}:4: objects[0].bearing_deg: ' in line, line
     assert "comes 0 mm from the robot's start" in line, line
 
 

@@ -30,7 +30,7 @@ CASES = {
 
 @pytest.fixture
 def publisher_node(ros_context):
-    """A node of this process, on the test's domain, to publish from."""
+    """Give a node of this process, on the test's domain, to publish from."""
     node = rclpy.create_node('ctrl_c_flooder', context=ros_context)
     yield node
     node.destroy_node()

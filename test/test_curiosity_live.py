@@ -1,8 +1,9 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The curiosity nodes across processes: the live loop against a fake bridge and perception
-(test/fake_peers.py), time-outs and bad observations included, then the replay node fed with
-the recorded messages.
+The curiosity nodes across processes.
+
+The live loop against a fake bridge and perception (test/fake_peers.py), time-outs and bad
+observations included, then the replay node fed with the recorded messages.
 """
 
 import base64
@@ -12,8 +13,8 @@ import subprocess
 import sys
 
 from conftest import ROOT
-from procs import wait_for_log as _wait_for, stop_processes as _stop
 from curiosity_msgs.msg import InterestTree, InterestTreeUpdate, Turn
+from procs import stop_processes as _stop, wait_for_log as _wait_for
 from rclpy.serialization import deserialize_message
 
 PEERS = ROOT / 'test' / 'fake_peers.py'

@@ -161,7 +161,7 @@ CHECKS = {
     'ROS_DOMAIN_ID=42 ros2 run curiosity_viz annotator': 'test/test_live_view.py',
     'ROS_DOMAIN_ID=42 ros2 run curiosity_viz foxglove --ros-args -p port:=8765':
         'test/test_live_view.py',
-    'ros2 run curiosity_viz foxglove_probe': 'src/curiosity_viz/test (the probe\'s client)',
+    'ros2 run curiosity_viz foxglove_probe': "src/curiosity_viz/test (the probe's client)",
     'ros2 launch foxglove_bridge foxglove_bridge_launch.xml port:=8765': NEEDS_ROS,
     'ros2 run rqt_image_view rqt_image_view /curiosity/annotated_image': NEEDS_ROS,
     'sudo apt install ros-jazzy-foxglove-bridge': NEEDS_ROS,
@@ -303,7 +303,7 @@ def test_the_readme_graph_by_hand_as_written(ros_env, tmp_path):
             result = shell.run(line.replace('<run-id>', run_id))
             assert result.returncode == 0, f'{line}\n{result.stdout}\n{result.stderr}'
             done.append((line, result.stdout))
-        out = dict((line.split(' bags/')[0], stdout) for line, stdout in done)
+        out = {line.split(' bags/')[0]: stdout for line, stdout in done}
         row = [x for x in out['ros2 run grounding categories'].splitlines()
                if re.match(r'\|?\s*24\s*\|', x)]
         assert row and 'toy_cat' in row[0], out['ros2 run grounding categories']

@@ -11,18 +11,18 @@ import pytest
 
 def test_baseline_uses_presence():
     params, notes = perception_for('baseline', Checkpoints())
-    assert params == dict(detector='threshold', embedder='presence')
+    assert params == {'detector': 'threshold', 'embedder': 'presence'}
     assert len(notes) == 1 and 'YOLO' in notes[0]
 
 
 def test_experiment3_falls_back_and_says_so():
     params, notes = perception_for('experiment3', Checkpoints())
-    assert params == dict(detector='threshold', embedder='efficientnet')
+    assert params == {'detector': 'threshold', 'embedder': 'efficientnet'}
     assert any('SAM' in n for n in notes) and any('DINOv2' in n for n in notes)
     params, notes = perception_for('experiment3', Checkpoints(sam_checkpoint='/m/sam.pth',
                                                               dinov2_model='/m/dino'))
-    assert params == dict(detector='sam', sam_checkpoint='/m/sam.pth', embedder='dinov2',
-                          dinov2_model='/m/dino') and notes == []
+    assert params == {'detector': 'sam', 'sam_checkpoint': '/m/sam.pth', 'embedder': 'dinov2',
+                      'dinov2_model': '/m/dino'} and notes == []
 
 
 def test_clip_and_embedder_override():

@@ -1,9 +1,11 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The experiment runner end to end: `ros2 run curiosity_bringup experiment` starts the five nodes,
-runs a short experiment (presence embedder, for speed), stops every process it started and
-writes the report from the bag; two runs with one seed record the same turns; and Ctrl-C in the
-middle of a run leaves no process running and a bag that reads back.
+The experiment runner end to end.
+
+`ros2 run curiosity_bringup experiment` starts the five nodes, runs a short experiment (presence
+embedder, for speed), stops every process it started and writes the report from the bag; two runs
+with one seed record the same turns; and Ctrl-C in the middle of a run leaves no process running
+and a bag that reads back.
 """
 
 import pathlib
@@ -60,7 +62,7 @@ def test_short_run_end_to_end(ros_env, tmp_path):
     bag = _bag(tmp_path)
     run = yaml.safe_load((bag / 'experiment.yaml').read_text())
     assert sorted(run['pids']) == sorted(NODES)
-    assert run['exit_codes'] == {name: 0 for name in NODES}, run
+    assert run['exit_codes'] == dict.fromkeys(NODES, 0), run
     assert not any(_alive(pid) for pid in run['pids'].values())
     assert run['evaluation'] == 'done' and run['embedder'] == 'presence'
     assert f'report: {bag}/report/index.md' in output

@@ -63,24 +63,32 @@ def _bag_of(log):
 
 
 def _end_and_stream(bag):
-    """Return (log time of the run's end, log times of the recorded live-stream truths)."""
+    """
+    Return (log time of the run's end, log times of the recorded live-stream truths).
+
+    The end is when the recorder could know it: the last turn, its snapshot and the RunInfo
+    (its turns_requested) all in. On a busy machine the RunInfo's subscription was seen to
+    match after the whole run (its turns then came from the publisher's history).
+    """
     from curiosity_bag.bag_reader import RunBag
-    last_turn, end, stream = None, None, []
+    last_turn, end, info, stream = None, None, None, []
     run = RunBag(bag)
     for topic, stamp, message in run.messages({'/curiosity/turn', '/curiosity/interest_tree',
-                                               '/cozmo/ground_truth'}):
-        if topic == '/curiosity/turn' and message.index == TURNS - 1:
+                                               '/cozmo/ground_truth', '/curiosity/run_info'}):
+        if topic == '/curiosity/run_info':
+            info = stamp if info is None else info
+        elif topic == '/curiosity/turn' and message.index == TURNS - 1:
             last_turn = stamp
         elif topic == '/curiosity/interest_tree' and message.turn_index == TURNS - 1 \
                 and end is None:
             end = stamp
         elif topic == '/cozmo/ground_truth' and message.frame_index >= LIVE_STREAM:
             stream.append(stamp)
-    return max(last_turn, end), stream
+    return max(last_turn, end, info), stream
 
 
 def test_the_graph_by_hand_ends_by_itself_and_its_bag_evaluates_as_the_live_wac(ros_env,
-                                                                              tmp_path):
+                                                                                tmp_path):
     graph = Graph(ros_env, tmp_path)
     try:
         graph.node('bridge', 'cozmo_bridge', 'bridge', up='bridge up')

@@ -34,7 +34,7 @@ CHECKPOINTS = ('clip_model', 'yolo_cfg', 'yolo_weights', 'sam_checkpoint', 'dino
 # signal handlers are set, then runs until a signal or exits as its own arguments say:
 # exit=CODE, wait=A,B (first wait for A.up and B.up), sigint=ignore, sigterm=ignore,
 # partial=TEXT (TEXT without a newline, and ' end' when SIGINT comes).
-TALKER = '''\
+TALKER = """\
 import os
 import signal
 import sys
@@ -75,7 +75,7 @@ if 'exit' in opts:
     sys.exit(int(opts['exit']))
 while True:
     time.sleep(0.05)
-'''
+"""
 
 
 def ros2_command():
@@ -227,7 +227,7 @@ def test_the_root_must_be_launch(tmp_path):
 
 
 def test_arguments_let_groups_and_conditions(tmp_path):
-    path = launch_file(tmp_path, '''\
+    path = launch_file(tmp_path, """\
         <arg name="preset" default="experiment2"/>
         <arg name="seed" description="the seed"/>
         <let name="label" value="$(var preset)_s$(var seed)"/>
@@ -239,7 +239,7 @@ def test_arguments_let_groups_and_conditions(tmp_path):
         <node exec="after" name="$(var label)_$(var leaked)"/>
         <node exec="never" if="$(eval &quot;'$(var preset)' == 'baseline'&quot;)"/>
         <node exec="always" unless="false"/>
-        ''')
+        """)
     with pytest.raises(LaunchError, match="required launch argument 'seed' was not provided"):
         evaluate(path)
     launch = evaluate(path, seed='7')
@@ -266,7 +266,7 @@ def test_choices_are_checked(tmp_path):
 
 
 def test_a_node_becomes_the_command_line_ros2_run_would_give(tmp_path):
-    path = launch_file(tmp_path, '''\
+    path = launch_file(tmp_path, """\
         <arg name="seed" default="3"/>
         <node pkg="demo" exec="talker" name="chatter" namespace="robot" output="screen"
               args="--mode 'a b' $(var seed)x" ros_args="--log-level debug"
@@ -282,7 +282,7 @@ def test_a_node_becomes_the_command_line_ros2_run_would_give(tmp_path):
           <remap from="chatter" to="/talk"/>
           <env name="MODE" value="$(var seed)"/>
         </node>
-        ''')
+        """)
     process, = evaluate(path).processes
     assert process.label == 'talker' and process.output == 'screen'
     assert process.on_exit_shutdown and process.sigterm_timeout == 1.5
@@ -304,18 +304,18 @@ def test_a_parameter_of_a_type_ros_has_not_is_an_error(tmp_path):
 
 
 def test_include_passes_its_arguments_and_reads_xml_only(tmp_path):
-    write(tmp_path / 'inner.launch.xml', '''\
+    write(tmp_path / 'inner.launch.xml', """\
         <launch>
           <arg name="who"/>
           <node exec="inner" name="$(var who)_$(var extra)"/>
         </launch>
-        ''')
-    path = launch_file(tmp_path, '''\
+        """)
+    path = launch_file(tmp_path, """\
         <let name="extra" value="x"/>
         <include file="$(dirname)/inner.launch.xml"><arg name="who" value="me"/></include>
         <node exec="outer" name="$(var who)"/>
         <include file="$(dirname)/other.launch.py" if="$(var bad)"/>
-        ''')
+        """)
     launch = evaluate(path, bad='false')
     assert [p.node_name for p in launch.processes] == ['me_x', 'me']
     assert launch.declared == ['who']
@@ -327,13 +327,13 @@ def test_include_passes_its_arguments_and_reads_xml_only(tmp_path):
 
 
 def test_show_args_prints_upstreams_format(tmp_path):
-    path = launch_file(tmp_path, '''\
+    path = launch_file(tmp_path, """\
         <arg name="preset" default="experiment2" description="the preset">
           <choice value="baseline"/><choice value="experiment2"/>
         </arg>
         <arg name="out" default="$(env HOME)/bags"/>
         <group if="true"><arg name="seed"/></group>
-        ''')
+        """)
     assert format_arguments(launch_xml.declared_arguments(launch_xml.load(path))) == (
         "Arguments (pass arguments as '<name>:=<value>'):\n"
         "\n    'preset':\n        the preset. Valid choices are: ['baseline', 'experiment2']\n"
@@ -411,10 +411,10 @@ def test_the_launch_file_gives_each_node_what_the_runner_gives_it(checkpoints, e
 def test_a_users_node_takes_the_place_of_ours(tmp_path):
     # docs/extending.md: start_perception:=false leaves ours out, an including file adds its own.
     loaded = launch_xml.load(LAUNCH_FILE)
-    launch = launch_xml.evaluate(loaded, dict(start_perception='false'), Packages(),
+    launch = launch_xml.evaluate(loaded, {'start_perception': 'false'}, Packages(),
                                  dict(os.environ))
     assert [p.label for p in launch.processes] == ['recorder', 'wac', 'bridge', 'curiosity']
-    launch = launch_xml.evaluate(loaded, dict(start_wac='false'), Packages(), dict(os.environ))
+    launch = launch_xml.evaluate(loaded, {'start_wac': 'false'}, Packages(), dict(os.environ))
     assert 'wac' not in [p.label for p in launch.processes]
     mine = tmp_path / 'mine.launch.xml'
     mine.write_text(
@@ -479,13 +479,13 @@ def finish(proc, timeout=30):
 
 def test_an_on_exit_node_ends_the_launch_and_every_other_gets_sigint(fake_env, tmp_path):
     path = launch_file(tmp_path, '<arg name="code" default="0"/>\n' + talker('stays') + talker(
-        'quits', 'exit=$(var code) wait=stays,n3', 'on_exit="shutdown"') + '''\
+        'quits', 'exit=$(var code) wait=stays,n3', 'on_exit="shutdown"') + """\
         <node pkg="fakepkg" exec="talker" name="n3" output="screen" args="partial=no-newline">
           <param name="seed" value="3"/>
           <param name="rate" value="0.0"/>
           <param name="text" value=""/>
         </node>
-        ''')
+        """)
     result = run_launch(fake_env, tmp_path, path)
     out = result.stdout
     assert result.returncode == 0, out + result.stderr

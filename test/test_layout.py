@@ -6,7 +6,6 @@ Read from the sources (package.xml and each module's imports, parsed), nothing s
 """
 
 import ast
-import pathlib
 import re
 
 from conftest import ROOT

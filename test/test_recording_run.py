@@ -21,7 +21,7 @@ import sys
 import time
 
 from conftest import ROOT
-from procs import wait_for_log as _wait_for, stop_processes as _stop
+from procs import stop_processes as _stop, wait_for_log as _wait_for
 
 PEERS = ROOT / 'test' / 'fake_peers.py'
 TURN, TREE = '/curiosity/turn', '/curiosity/interest_tree'
@@ -180,7 +180,7 @@ def _run_info(log, bag_root):
 
 
 def test_a_recorder_started_long_before_or_during_the_run_records_its_identity(ros_env,
-                                                                              tmp_path):
+                                                                               tmp_path):
     # The run's identity comes latched on /curiosity/run_info: no query, no time limit, so an
     # early recorder waits for it however long it takes (nothing in it has a clock: seconds
     # here stand for the README's 30) and a late one, joining mid-run, gets it and the turns

@@ -1,8 +1,10 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """
-The same seed still records the same turns: the README's main command, experiment 2 with seed 0
-for 300 turns through the whole graph (default perception), against the reference digest
-test/reference/experiment2_s0_300.json, which a run recorded before the package split.
+The same seed still records the same turns.
+
+The README's main command, experiment 2 with seed 0 for 300 turns through the whole graph (default
+perception), against the reference digest test/reference/experiment2_s0_300.json, which a run
+recorded before the package split.
 
 A change meant to alter turns says so and updates the reference in the same commit:
     python test/turn_digest.py bags/<its run> > test/reference/experiment2_s0_300.json

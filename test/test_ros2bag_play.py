@@ -13,6 +13,7 @@ import sys
 import threading
 import time
 
+from curiosity_ros2cli.playclock import PlayClock
 import numpy as np
 import pytest
 from rosbags.rosbag2 import StoragePlugin
@@ -24,8 +25,6 @@ from test_ros2cli import ros2_command
 from test_ros2cli import stop
 from test_ros2cli import watch
 from test_ros2cli import Watched
-
-from curiosity_ros2cli.playclock import PlayClock
 
 FIXTURES = pathlib.Path(__file__).resolve().parent / 'ros2cli_fixtures'
 T0 = 1_700_000_000 * 10**9

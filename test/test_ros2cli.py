@@ -350,7 +350,7 @@ def test_message_yaml_like_ros2_echo():
     from curiosity_ros2cli import msgutil
     msg = Observation(sensory_vector=[0.5, -1.0], encoder_name='dinov2')
     text = msgutil.message_to_yaml(msg)
-    assert text.startswith('header:\n  stamp:\n    sec: 0\n    nanosec: 0\n  frame_id: \'\'\n')
+    assert text.startswith("header:\n  stamp:\n    sec: 0\n    nanosec: 0\n  frame_id: ''\n")
     assert 'sensory_vector:\n- 0.5\n- -1.0\nencoder_name: dinov2\n' in text
     assert "sensory_vector: '<sequence type: float, length: 2>'" in msgutil.message_to_yaml(
         msg, no_arr=True)
@@ -485,7 +485,7 @@ def test_topic_pub_is_seen_by_echo(_localhost_dds):
         result = ros2('topic', 'pub', topic, 'std_msgs/msg/String', 'data: from pub', '-t', '20',
                       '-r', '10', '-w', '1', '--max-wait-time-secs', '10')
         assert result.returncode == 0, result.stderr
-        assert 'publishing #1: std_msgs.msg.String(data=\'from pub\')' in result.stdout
+        assert "publishing #1: std_msgs.msg.String(data='from pub')" in result.stdout
         out, err = echo.communicate(timeout=10)
     assert out == 'data: from pub\n---\n', err
 

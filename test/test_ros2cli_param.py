@@ -9,11 +9,10 @@ own ROS_DOMAIN_ID and on localhost.
 
 import pytest
 from rclpy.parameter import parameter_dict_from_yaml_file
-import yaml
-
 from test_ros2cli import fixture_process
 from test_ros2cli import FIXTURES
 from test_ros2cli import ros2
+import yaml
 
 PARAMS_NODE = FIXTURES / 'params_node.py'
 NODE = '/ros2cli_test_params'

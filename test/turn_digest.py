@@ -75,7 +75,7 @@ def _record(region):
 
 
 def _trees(snapshots, updates):
-    """The first snapshot and the tree after every update (or every snapshot, format 2)."""
+    """Return the first snapshot and the tree after every update (or every snapshot, format 2)."""
     if not updates:
         return [_regions_digest(t.turn_index, [_record(r) for r in t.regions])
                 for t in snapshots]

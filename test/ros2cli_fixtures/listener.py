@@ -10,10 +10,9 @@ import argparse
 import sys
 import time
 
+import fixture_node
 from rclpy.qos import QoSProfile
 from rclpy.qos import QoSReliabilityPolicy
-
-import fixture_node
 
 
 def _value(msg):

@@ -4,10 +4,9 @@
 import argparse
 import sys
 
-from rcl_interfaces.msg import ParameterDescriptor
-
 import fixture_node
 import params_node
+from rcl_interfaces.msg import ParameterDescriptor
 
 
 def main(argv=None):

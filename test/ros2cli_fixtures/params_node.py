@@ -4,13 +4,12 @@
 import argparse
 import sys
 
+import fixture_node
 from rcl_interfaces.msg import FloatingPointRange
 from rcl_interfaces.msg import IntegerRange
 from rcl_interfaces.msg import ParameterDescriptor
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.parameter import Parameter
-
-import fixture_node
 
 
 def reject_negative_integers(parameters):

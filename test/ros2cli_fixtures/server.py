@@ -4,9 +4,8 @@
 import argparse
 import sys
 
-from std_srvs.srv import SetBool
-
 import fixture_node
+from std_srvs.srv import SetBool
 
 
 def main(argv=None):

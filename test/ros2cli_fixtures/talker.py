@@ -4,9 +4,8 @@
 import argparse
 import sys
 
-from rclpy.qos import qos_profile_sensor_data
-
 import fixture_node
+from rclpy.qos import qos_profile_sensor_data
 
 
 def main(argv=None):

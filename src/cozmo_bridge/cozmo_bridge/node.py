@@ -162,7 +162,7 @@ class BridgeNode(Node):
             description="robot back-end: 'sim' (the simulated arena) or 'cozmo' (Anki SDK)",
             additional_constraints='one of: ' + ', '.join(BACKENDS), read_only=True))
         self.declare_parameter('result_timeout_s', 2, ParameterDescriptor(
-            description='seconds a finished goal\'s result (its frame) is kept for a client that '
+            description="seconds a finished goal's result (its frame) is kept for a client that "
                         'asks late (rclpy keeps it 900 s by default)',
             integer_range=int_range(1, 3600), read_only=True))
         self.declare_parameter('layout_file', '', ParameterDescriptor(

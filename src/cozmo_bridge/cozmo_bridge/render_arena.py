@@ -106,7 +106,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(
         prog='render_arena', description='Draw an arena layout from above beside camera views '
         'at a few headings, with its chance level in the title (for docs).')
-    parser.add_argument('layout', help='arena layout YAML (e.g. the bridge\'s config/*.yaml)')
+    parser.add_argument('layout', help="arena layout YAML (e.g. the bridge's config/*.yaml)")
     parser.add_argument('-o', '--output', required=True, help='PNG file to write')
     parser.add_argument('--headings', type=float, nargs='+', default=list(DEFAULT_HEADINGS),
                         metavar='DEG', help='headings of the camera views, 4-8 of them '

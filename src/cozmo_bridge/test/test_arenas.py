@@ -5,9 +5,9 @@ import hashlib
 from importlib import metadata
 import math
 import os
+import pathlib
 import subprocess
 import sys
-import pathlib
 import time
 
 from cozmo_bridge import motion

@@ -248,7 +248,7 @@ def test_setup_failure_is_a_backend_error():
 
 def test_sdk_runs_on_this_python_with_the_loop_shim():
     # In a fresh interpreter: the SDK's own code that passes loop= fails, then works.
-    script = textwrap.dedent('''
+    script = textwrap.dedent("""
         import asyncio
         import cozmo.event
         from cozmo_bridge.cozmo_sdk import compat
@@ -270,7 +270,7 @@ def test_sdk_runs_on_this_python_with_the_loop_shim():
             print('global asyncio untouched:', asyncio.wait is compat.asyncio.wait)
 
         asyncio.run(main())
-    ''')
+    """)
     root = str(pathlib.Path(cozmo_bridge.__file__).resolve().parents[1])
     path = os.pathsep.join(filter(None, [root, os.environ.get('PYTHONPATH')]))
     out = subprocess.run([sys.executable, '-c', script], capture_output=True, text=True,

@@ -104,7 +104,7 @@ def test_image_that_cannot_be_loaded_is_refused_at_load_time(tmp_path, content):
 
 
 def test_image_of_a_missing_package_is_refused_at_load_time():
-    with pytest.raises(LayoutError, match=r"^bad\.yaml:4: objects\[0\]\.image: .*no installed "
+    with pytest.raises(LayoutError, match=r'^bad\.yaml:4: objects\[0\]\.image: .*no installed '
                                           r"package 'no_such_package_xyz'"):
         parse_layout(IMAGE.format(image='"no_such_package_xyz:images/a.jpg"'), 'bad.yaml')
 

@@ -92,7 +92,7 @@ class CuriosityNode(Node):
         ])
         if p['mode'] != 'live':
             raise ValueError(f"parameter 'mode' is '{p['mode']}'; the curiosity node only "
-                             "drives live runs: replay a bag with `ros2 run curiosity replay`")
+                             'drives live runs: replay a bag with `ros2 run curiosity replay`')
         self.preset, self.seed, self.turns = p['preset'], p['seed'], p['turns']
         self.config = agent_config(p)
         if p['run_id']:

@@ -5,7 +5,7 @@ from curiosity_common.motor import DISTANCE_BOUNDS_MM, ROTATION_BOUNDS_DEG
 from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_core.competence import COMPETENCES
 from curiosity_core.config import AgentConfig
-from curiosity_core.presets import PRESET_NAMES, preset_config
+from curiosity_core.presets import preset_config, PRESET_NAMES
 from curiosity_core.split_rules import SPLIT_RULES
 from rcl_interfaces.msg import ParameterDescriptor
 
@@ -30,7 +30,7 @@ def agent_specs():
         ('epsilon', defaults.epsilon, 'probability of sampling a random region at each turn',
          {'floating_point_range': float_range(0.0, 1.0)}),
         ('progress_window', defaults.progress_window,
-         'number of latest competences a region\'s learning progress is taken over '
+         "number of latest competences a region's learning progress is taken over "
          '(< max_points_per_region)', {'integer_range': int_range(2, 100000)}),
         ('split_rule', '', "split rule, one of {}; '' = the preset's".format(
             ', '.join(SPLIT_RULES)), {}),

@@ -6,8 +6,9 @@ from curiosity_core.turn_loop import TurnRecord
 
 
 def _record(**fields):
-    values = dict(index=16, seed=0, goal=(55.04, 12.4), goal_was_random=False, region_id=5,
-                  category_id=5, object_present=True, competence=0.8123, region_count=14)
+    values = {'index': 16, 'seed': 0, 'goal': (55.04, 12.4), 'goal_was_random': False,
+              'region_id': 5, 'category_id': 5, 'object_present': True, 'competence': 0.8123,
+              'region_count': 14}
     values.update(fields)
     return TurnRecord(**values)
 

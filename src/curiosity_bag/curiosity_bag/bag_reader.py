@@ -15,10 +15,6 @@ what is wrong (and, where it helps, the reindex command).
 
 import pathlib
 
-from rosbags.rosbag2 import Reader, ReaderError
-from rosbags.typesys import get_typestore, Stores
-import yaml
-
 from curiosity_bag.bag_layout import (ARENA_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC,
                                       typestore_from_bag)
 from curiosity_bag.bag_writer import zstd
@@ -26,6 +22,9 @@ from curiosity_bag.errors import BagError
 from curiosity_bag.recovery import storage_problem
 from curiosity_bag.run_metadata import decode_run_info
 from curiosity_common.tree_updates import tree_states
+from rosbags.rosbag2 import Reader, ReaderError
+from rosbags.typesys import get_typestore, Stores
+import yaml
 
 
 def _reindex_hint(bag_dir):

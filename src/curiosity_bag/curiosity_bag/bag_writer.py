@@ -222,7 +222,7 @@ class BagWriter:
             self.topics[topic] = {'type': msgtype, 'qos': list(qos), 'msgdef': msgdef,
                                   'hash': typestore.hash_rihs01(msgtype), 'stamped': stamped}
         self.finished = []            # per-file records for merge_metadata
-        self.counts = {topic: 0 for topic in self.topics}
+        self.counts = dict.fromkeys(self.topics, 0)
         self._writer = None
         self._connections = {}
         self._file = None             # the record of the file being written

@@ -191,8 +191,8 @@ class RecorderNode(Node):
             ('log_every_s', 5.0, 'seconds between two progress lines (latest tree, turns '
              'recorded; the first is always logged)',
              {'floating_point_range': float_range(0.0, 3600.0)}),
-            ('close_at_run_end', True, "close the bag and exit 0 when the run ended (its "
-             "last turn and final tree recorded, or its curiosity node gone); false: record "
+            ('close_at_run_end', True, 'close the bag and exit 0 when the run ended (its '
+             'last turn and final tree recorded, or its curiosity node gone); false: record '
              "on until stopped (the experiment runner: wac's evaluation comes after the "
              'turns); either way no more ground truth after the end', {}),
         ]
@@ -204,7 +204,7 @@ class RecorderNode(Node):
             check_run_id(self.p['run_id'])
         if self.p['compression'] not in COMPRESSIONS:
             raise ValueError(f"parameter 'compression' is '{self.p['compression']}'; expected "
-                             f"one of {COMPRESSIONS}")
+                             f'one of {COMPRESSIONS}')
         root = pathlib.Path(self.p['bag_root'])
         if root.exists() and not root.is_dir():
             raise ValueError(f"parameter 'bag_root' is '{root}', which is not a folder; "
@@ -257,7 +257,7 @@ class RecorderNode(Node):
         parent = f", resuming {info['parent_run_id']}" if info['parent_run_id'] else ''
         self.get_logger().info(
             f"recording run {candidate} (preset '{info['preset']}', seed {info['seed']}"
-            f"{parent}) into {root / candidate}; {len(self._held)} messages held so far")
+            f'{parent}) into {root / candidate}; {len(self._held)} messages held so far')
         held, self._held = self._held, []
         for topic, stamp, data in held:
             self._write(topic, stamp, data)
@@ -381,7 +381,7 @@ class RecorderNode(Node):
         if self.writer is None and self._held and not self.failed:
             self.get_logger().warning(
                 f'no RunInfo came on {RUN_INFO_TOPIC}: the bag records the run without its '
-                "preset and parameters (was the curiosity node started?)")
+                'preset and parameters (was the curiosity node started?)')
             self._open()
         if self.writer is None:
             return f'{self.turns} turns, {self.snapshots} snapshots, no bag written'
@@ -391,7 +391,7 @@ class RecorderNode(Node):
             self._fail(f'closing {self.writer.bag_dir}: {error}')
         counts = self.writer.counts.get(TURN_TOPIC, 0)
         dropped = self.run_end.truth_dropped
-        after = f'; {dropped} ground truths after the run\'s end not recorded' if dropped else ''
+        after = f"; {dropped} ground truths after the run's end not recorded" if dropped else ''
         return (f'{self.turns} turns, {self.snapshots} snapshots; {counts} turns in '
                 f'{self.writer.bag_dir}{after}')
 

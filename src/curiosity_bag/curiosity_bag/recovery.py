@@ -26,6 +26,11 @@ import shutil
 import sys
 import zlib
 
+from curiosity_bag.bag_layout import TOPICS, TURN_TOPIC
+from curiosity_bag.bag_writer import (merge_metadata, open_storage, STAGING, write_message,
+                                      write_metadata, zstd)
+from curiosity_bag.cli import run_on_bags
+from curiosity_bag.errors import BagError
 from mcap.data_stream import ReadDataStream
 from mcap.exceptions import EndOfFile, McapError
 from mcap.reader import make_reader
@@ -34,12 +39,6 @@ from mcap.stream_reader import breakup_chunk, StreamReader
 from rosbags.rosbag2.metadata import dump_qos_v9, parse_qos
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 import yaml
-
-from curiosity_bag.bag_layout import TOPICS, TURN_TOPIC
-from curiosity_bag.bag_writer import (merge_metadata, open_storage, STAGING, write_message,
-                                      write_metadata, zstd)
-from curiosity_bag.cli import run_on_bags
-from curiosity_bag.errors import BagError
 
 BACKUP = '.reindex-backup'         # originals of the files reindex rewrote
 MAGIC = b'\x89MCAP0\r\n'

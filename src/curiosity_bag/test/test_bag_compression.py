@@ -190,7 +190,7 @@ def test_a_file_cut_anywhere_in_its_last_message_keeps_every_message_before_it(t
     writer.close()
 
 
-CHILD = r'''
+CHILD = r"""
 import pathlib
 import sys
 
@@ -212,7 +212,7 @@ while True:
     writer.write(TURN_TOPIC, (index + 1) * 10**8 + 1, turn_cdr(index))
     print('turn', index, flush=True)
     index += 1
-'''
+"""
 
 
 @pytest.mark.parametrize('after', [1, 9, 16, 31])

@@ -23,14 +23,13 @@ import subprocess
 import sys
 import time
 
-import yaml
-
 from curiosity_bringup.experiment_plan import (Checkpoints, commands, default_domain_id,
                                                DOMAIN_BASE, DOMAIN_SPAN, make_plan,
                                                parse_overrides, RECORDERS, unique_run_id)
 from curiosity_common.status import STATUS_OK
 from curiosity_common.topics import EVALUATE_SERVICE, TURN_TOPIC
 from curiosity_core.presets import PAPER_PRESET_NAMES, PRESET_NAMES
+import yaml
 
 STOP_TIMEOUT_S = 10.0       # SIGINT -> SIGTERM
 KILL_TIMEOUT_S = 3.0        # SIGTERM -> SIGKILL
@@ -262,14 +261,14 @@ class Runner:
         plan.run_id = unique_run_id(plan.out, plan.run_id)
         plan.logs.mkdir(parents=True, exist_ok=True)
         started = time.monotonic()
-        result = dict(preset=plan.preset, seed=plan.seed, turns_requested=plan.turns,
-                      run_id=plan.run_id, domain_id=self.domain_id, notes=list(plan.notes),
-                      detector=plan.perception['detector'],
-                      embedder=plan.perception['embedder'], perception=dict(plan.perception),
-                      recorder=plan.recorder,
-                      layout=plan.layout or 'paper_arena (the default)',
-                      wac=dict(plan.wac), overrides=dict(plan.overrides),
-                      started=time.strftime('%Y-%m-%d %H:%M:%S'), interrupted=False)
+        result = {'preset': plan.preset, 'seed': plan.seed, 'turns_requested': plan.turns,
+                  'run_id': plan.run_id, 'domain_id': self.domain_id, 'notes': list(plan.notes),
+                  'detector': plan.perception['detector'],
+                  'embedder': plan.perception['embedder'], 'perception': dict(plan.perception),
+                  'recorder': plan.recorder,
+                  'layout': plan.layout or 'paper_arena (the default)',
+                  'wac': dict(plan.wac), 'overrides': dict(plan.overrides),
+                  'started': time.strftime('%Y-%m-%d %H:%M:%S'), 'interrupted': False}
         print(f'experiment {plan.preset}, seed {plan.seed}, {plan.turns} turns: run '
               f'{plan.run_id}, ROS_DOMAIN_ID {self.domain_id}, logs in {plan.logs}/ while it '
               "runs (then in the bag's logs/)")
@@ -464,7 +463,7 @@ def _parser():
                         help=f'ROS_DOMAIN_ID of the run (default {default_domain_id()}: '
                         'derived from this process id)')
     parser.add_argument('--layout', default='',
-                        help="the arena: a layout YAML file, or the name of a shipped one "
+                        help='the arena: a layout YAML file, or the name of a shipped one '
                         "(e.g. close_pair; default: the paper's arena)")
     parser.add_argument('--set', action='append', default=[], metavar='NODE.NAME=VALUE',
                         help='a parameter of one node past its preset, e.g. '
@@ -538,7 +537,7 @@ def _compare(args, results):
         # The two presets differ only by perception: without SAM and DINOv2 they are one.
         notes.append('experiment2 and experiment3 ran with the same perception '
                      f"({' + '.join(by['experiment2'])}) and so the same configuration: their "
-                     'differences here are run-to-run variation, not the paper\'s comparison.')
+                     "differences here are run-to-run variation, not the paper's comparison.")
     out = pathlib.Path(args.out) / f"comparison-s{args.seed}-{time.strftime('%Y%m%d-%H%M%S')}"
     page = write_comparison(entries, out, notes)
     print(f'comparison of {len(entries)} presets: {page}')

@@ -37,8 +37,8 @@ RECORDERS = ('node', 'bag')
 NODES = ('recorder', 'wac', 'bridge', 'perception', 'curiosity')
 # The options of ours (experiment2_grounding), chosen by a sweep on development seeds:
 # docs/grounding.md says which sweep and what each option gave.
-OUR_PERCEPTION = dict(positional_features=True, nothing_seen='embed_frame')
-OUR_WAC = dict(scale_features=True, negatives='all', confidence='calibrated')
+OUR_PERCEPTION = {'positional_features': True, 'nothing_seen': 'embed_frame'}
+OUR_WAC = {'scale_features': True, 'negatives': 'all', 'confidence': 'calibrated'}
 # Domains the runner picks from when none is given: clear of 0 (users' default) and of the
 # tests' 100-199; Fast DDS accepts up to 232.
 DOMAIN_BASE, DOMAIN_SPAN = 200, 32
@@ -90,7 +90,7 @@ def perception_for(preset, checkpoints, embedder=''):
     embedder: an explicit embedder that overrides the preset's (e.g. 'presence' for speed).
     """
     c, notes = checkpoints, []
-    params = dict(detector='threshold', embedder='efficientnet')
+    params = {'detector': 'threshold', 'embedder': 'efficientnet'}
     if c.yolo_cfg and c.yolo_weights and preset != 'experiment3':
         params.update(detector='yolo', yolo_cfg=c.yolo_cfg, yolo_weights=c.yolo_weights)
     elif preset != 'experiment3':
@@ -226,7 +226,7 @@ def commands(plan):
         recorder = ['ros2', 'bag', 'record', '-o', str(plan.bag), *BAG_TOPICS]
     else:
         recorder = ['ros2', 'run', 'curiosity_bag', 'recorder', *_ros_args(
-            dict(bag_root=str(plan.out)))]
+            {'bag_root': str(plan.out)})]
     extra = {node: _ros_args(values)[1:] for node, values in plan.overrides.items()}
     if plan.recorder == 'bag' and extra.get('recorder'):
         raise ValueError("--set recorder.*: the 'bag' recorder (`ros2 bag record`) has no "

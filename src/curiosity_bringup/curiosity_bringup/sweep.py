@@ -32,8 +32,6 @@ import tarfile
 import tempfile
 import time
 
-import yaml
-
 from curiosity_bringup.experiment_plan import shipped_layouts
 from curiosity_bringup.sweep_plan import (check_concurrency, clock, DOMAIN_BASE, done,
                                           eta_s, experiment_argv, LOG_FILE, make_grid,
@@ -41,6 +39,7 @@ from curiosity_bringup.sweep_plan import (check_concurrency, clock, DOMAIN_BASE,
                                           progress_line, resolve_arenas, set_aside,
                                           slot_count)
 from curiosity_bringup.sweep_table import make_table, write_csv, write_markdown, write_plot
+import yaml
 
 STOP_TIMEOUT_S = 30.0       # SIGINT -> SIGTERM (the runner stops its nodes, writes its bag)
 KILL_TIMEOUT_S = 10.0       # SIGTERM -> SIGKILL
@@ -199,7 +198,7 @@ def run_local(runs, turns, jobs, domain_base, tracker, extra=()):
                     del active[slot]
                     seconds = time.monotonic() - start
                     ok = code == 0 and done(run)
-                    details = dict(exit_code=code, domain_id=domain_base + slot)
+                    details = {'exit_code': code, 'domain_id': domain_base + slot}
                     if not ok:
                         details['set_aside'] = str(_failed(run, tracker, f'exit code {code}'
                                                            + ('' if code else ', no report')))
@@ -340,9 +339,9 @@ def run_task(spec, run_fn=run_process):
             except OSError as error:      # e.g. no `ros2` on the worker's PATH
                 (out / LOG_FILE).write_text(f'sweep: could not start {argv[0]}: {error}\n')
                 code = 127
-        return dict(key=(spec['arena'], spec['preset'], int(spec['seed'])), code=code,
-                    seconds=time.monotonic() - started, host=socket.gethostname(),
-                    domain_id=domain, tar=pack(out))
+        return {'key': (spec['arena'], spec['preset'], int(spec['seed'])), 'code': code,
+                'seconds': time.monotonic() - started, 'host': socket.gethostname(),
+                'domain_id': domain, 'tar': pack(out)}
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -363,10 +362,10 @@ def run_dask(runs, turns, client, tracker, domain_base=DOMAIN_BASE, extra=(),
     stop = Event(f'curiosity-sweep-stop-{token}', client=client)
     by_future = {}
     for run in runs:
-        spec = dict(arena=run.arena, preset=run.preset, seed=run.seed, turns=turns,
-                    # The layout travels as text: the worker's machine need not hold the file.
-                    layout_text=pathlib.Path(run.layout).read_text() if run.layout else '',
-                    domain_base=domain_base, extra=list(extra), stop_event=stop.name)
+        spec = {'arena': run.arena, 'preset': run.preset, 'seed': run.seed, 'turns': turns,
+                # The layout travels as text: the worker's machine need not hold the file.
+                'layout_text': pathlib.Path(run.layout).read_text() if run.layout else '',
+                'domain_base': domain_base, 'extra': list(extra), 'stop_event': stop.name}
         # pure=False: a task per run even when two specs look alike; retries=0: a failed run is
         # reported, not run again behind the user's back.
         future = client.submit(run_task, spec, run_fn, key=f'sweep-{run.label}-{token}',
@@ -420,8 +419,8 @@ def _collect(future, run, tracker):
     set_aside(run.folder)           # a leftover of an earlier try (it was not done)
     unpack(result['tar'], run.folder)
     ok = result['code'] == 0 and done(run)
-    details = dict(exit_code=result['code'], host=result['host'],
-                   domain_id=result['domain_id'])
+    details = {'exit_code': result['code'], 'host': result['host'],
+               'domain_id': result['domain_id']}
     if not ok:
         details['set_aside'] = str(_failed(run, tracker, f"exit code {result['code']} on "
                                            f"{result['host']}"))
@@ -482,7 +481,7 @@ def _parser():
                         help=f'first ROS_DOMAIN_ID of the runs (default {DOMAIN_BASE}); '
                         'slot k uses base + k')
     parser.add_argument('--stall-timeout', type=float, default=None,
-                        help="passed on to each experiment (its default otherwise)")
+                        help='passed on to each experiment (its default otherwise)')
     parser.add_argument('--dry-run', action='store_true',
                         help='print the runs and which are done; run nothing')
     return parser
@@ -561,9 +560,9 @@ def main(argv=None):
 
 def _write_state(out, args, grid, tracker):
     """Write OUT/sweep.yaml: the command's options, each run's state, this sweep's runs."""
-    state = dict(options={k: v for k, v in vars(args).items()},
-                 runs={r.label: ('done' if done(r) else 'not done') for r in grid},
-                 this_sweep=tracker.records)
+    state = {'options': dict(vars(args)),
+             'runs': {r.label: ('done' if done(r) else 'not done') for r in grid},
+             'this_sweep': tracker.records}
     (pathlib.Path(out) / 'sweep.yaml').write_text(yaml.safe_dump(state, sort_keys=False))
 
 

@@ -109,8 +109,9 @@ def make_table(records):
         for name in names:
             values = {s: m[name] for s, m in sorted(by_seed.items()) if name in m}
             n, mean, low, high = interval(values.values())
-            rows.append(dict(arena=arena, preset=preset, metric=name, timing=is_timing(name),
-                             n=n, mean=mean, ci_low=low, ci_high=high, values=values))
+            rows.append({'arena': arena, 'preset': preset, 'metric': name,
+                         'timing': is_timing(name), 'n': n, 'mean': mean, 'ci_low': low,
+                         'ci_high': high, 'values': values})
     return rows
 
 
@@ -138,10 +139,11 @@ def read_csv(path):
         for line in csv.DictReader(stream):
             values = {int(k[5:]): float(v) for k, v in line.items()
                       if k.startswith('seed_') and v != ''}
-            rows.append(dict(arena=line['arena'], preset=line['preset'], metric=line['metric'],
-                             timing=line['timing'] == '1', n=int(line['n']),
-                             mean=float(line['mean']), ci_low=float(line['ci_low']),
-                             ci_high=float(line['ci_high']), values=values))
+            rows.append({'arena': line['arena'], 'preset': line['preset'],
+                         'metric': line['metric'], 'timing': line['timing'] == '1',
+                         'n': int(line['n']),
+                         'mean': float(line['mean']), 'ci_low': float(line['ci_low']),
+                         'ci_high': float(line['ci_high']), 'values': values})
     return rows
 
 
@@ -166,9 +168,9 @@ def markdown(rows, title='Sweep'):
     """Return the table as Markdown: per arena, the presets side by side, mean ± half-width."""
     arenas = list(dict.fromkeys(r['arena'] for r in rows))
     lines = [f'# {title}', '',
-             f"Mean ± half-width of the {CONFIDENCE:.0%} confidence interval over seeds "
+             f'Mean ± half-width of the {CONFIDENCE:.0%} confidence interval over seeds '
              "(Student's t); n = runs (seeds), and a cell says its own n where fewer runs gave "
-             "that number (n/a: none did). Headline metrics (bold) first; *timing* rows differ "
+             'that number (n/a: none did). Headline metrics (bold) first; *timing* rows differ '
              'between machines and are left out when tables are compared.', '']
     for arena in arenas:
         mine = [r for r in rows if r['arena'] == arena]

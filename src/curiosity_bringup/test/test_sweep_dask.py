@@ -13,11 +13,10 @@ import tarfile
 import time
 
 import cloudpickle
-import pytest
-import yaml
-
 from curiosity_bringup import sweep
 from curiosity_bringup.sweep_plan import done, make_grid
+import pytest
+import yaml
 
 HOLD_S = 0.3       # each fake run lasts at least this long
 BARRIER_S = 30.0   # the first two runs wait this long at most for each other
@@ -38,13 +37,13 @@ def fake_run(argv, env, log_path, should_stop):
     time.sleep(HOLD_S)
     bag = out / f"20261217T000000Z_{args['--preset']}_s{seed}"
     (bag / 'report').mkdir(parents=True)
-    metrics = dict(wac_exact_accuracy=0.1 * (seed + 1), turns=int(args['--turns']),
-                   domain=int(env['ROS_DOMAIN_ID']), started=started, ended=time.time(),
-                   layout_chars=len(layout))
+    metrics = {'wac_exact_accuracy': 0.1 * (seed + 1), 'turns': int(args['--turns']),
+               'domain': int(env['ROS_DOMAIN_ID']), 'started': started, 'ended': time.time(),
+               'layout_chars': len(layout)}
     (bag / 'report' / 'metrics.json').write_text(json.dumps({'metrics': metrics}))
-    (bag / 'experiment.yaml').write_text(yaml.safe_dump(dict(
-        report=str(bag / 'report' / 'index.md'), discovery=env['ROS_AUTOMATIC_DISCOVERY_RANGE'],
-        peers=env['ROS_STATIC_PEERS'])))
+    (bag / 'experiment.yaml').write_text(yaml.safe_dump({
+        'report': str(bag / 'report' / 'index.md'),
+        'discovery': env['ROS_AUTOMATIC_DISCOVERY_RANGE'], 'peers': env['ROS_STATIC_PEERS']}))
     with open(log_path, 'a') as log:
         log.write(' '.join(argv) + '\n')
     return 0 if seed != 3 else 1                 # seed 3 fails: its folder is set aside

@@ -4,13 +4,12 @@
 import json
 import pathlib
 
-import pytest
-import yaml
-
 from curiosity_bringup.sweep_plan import (check_concurrency, clock, domain_id, done, eta_s,
                                           experiment_argv, make_grid, metrics_path,
                                           parse_presets, parse_seeds, resolve_arenas, Run,
                                           run_folder, set_aside, slot_count)
+import pytest
+import yaml
 
 KNOWN = ('baseline', 'experiment1', 'experiment2', 'experiment3')
 

@@ -5,12 +5,11 @@ import csv
 import json
 import math
 
-import pytest
-
 from curiosity_bringup.sweep import read_records, write_tables
 from curiosity_bringup.sweep_plan import make_grid
 from curiosity_bringup.sweep_table import (compare_tables, interval, is_timing, make_table,
                                            markdown, metric_order, numeric_metrics, read_csv)
+import pytest
 
 # Student's t, 97.5 % quantile, in closed form: 1 degree of freedom (Cauchy), and 2.
 T_975_1 = math.tan(math.pi * 0.475)                  # 12.7062...

@@ -108,7 +108,7 @@ class TreeState:
             points = held_points + len(record['point_turn_indices'])
             if points != record['point_count']:
                 raise TreeUpdateError(f"update of turn {turn_index}: region {record['id']} "
-                                      f"would hold {points} points but says "
+                                      f'would hold {points} points but says '
                                       f"{record['point_count']}")
             if old is None:
                 created.add(record['id'])

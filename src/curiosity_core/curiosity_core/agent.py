@@ -24,14 +24,13 @@ from dataclasses import dataclass
 import math
 import time
 
-import numpy as np
-
 from curiosity_core.competence import make_competence
 from curiosity_core.config import AgentConfig
 from curiosity_core.interest_tree import InterestTree
 from curiosity_core.sampling import sample_goal
 from curiosity_core.sensorimotor import LWLRModel
 from curiosity_core.split_rules import NEEDS_VECTORS
+import numpy as np
 
 
 class InvalidObservation(ValueError):

@@ -19,11 +19,10 @@ costs O(depth) plus a split now and then (O(max_points_per_region²) at most).
 
 from collections import deque
 
-import numpy as np
-
 from curiosity_core.growing_array import GrowingArray
 from curiosity_core.progress import learning_progress
 from curiosity_core.split_rules import NEEDS_VECTORS, SPLIT_RULES
+import numpy as np
 
 
 class Region:

@@ -18,11 +18,10 @@ exact tie among the older points that the cKDTree holds is broken by the tree, t
 every run; continuous goals do not tie).
 """
 
+from curiosity_core.growing_array import GrowingArray
 import numba
 import numpy as np
 from scipy.spatial import cKDTree
-
-from curiosity_core.growing_array import GrowingArray
 
 BRUTE_FORCE_MAX = 4096
 BUFFER_PER_ROOT = 4

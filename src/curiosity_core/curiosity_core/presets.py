@@ -29,11 +29,11 @@ import dataclasses
 from curiosity_core.config import AgentConfig
 
 PRESETS = {
-    'baseline': dict(competence='euclidean_exp', split_rule='best_interest', sensory_dim=1),
-    'experiment1': dict(competence='cosine', split_rule='best_interest'),
-    'experiment2': dict(competence='cosine', split_rule='variance_cosine'),
-    'experiment3': dict(competence='cosine', split_rule='variance_cosine'),
-    'experiment2_grounding': dict(competence='cosine', split_rule='variance_cosine'),
+    'baseline': {'competence': 'euclidean_exp', 'split_rule': 'best_interest', 'sensory_dim': 1},
+    'experiment1': {'competence': 'cosine', 'split_rule': 'best_interest'},
+    'experiment2': {'competence': 'cosine', 'split_rule': 'variance_cosine'},
+    'experiment3': {'competence': 'cosine', 'split_rule': 'variance_cosine'},
+    'experiment2_grounding': {'competence': 'cosine', 'split_rule': 'variance_cosine'},
 }
 PRESET_NAMES = tuple(PRESETS)
 PAPER_PRESET_NAMES = ('baseline', 'experiment1', 'experiment2', 'experiment3')

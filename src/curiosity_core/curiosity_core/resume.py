@@ -16,9 +16,8 @@ recorder, whose last metadata may be turns old.
 """
 
 from curiosity_common.status import STATUS_OK
-import numpy as np
-
 from curiosity_core.agent import CuriosityAgent, InvalidObservation
+import numpy as np
 
 
 class ResumeError(ValueError):

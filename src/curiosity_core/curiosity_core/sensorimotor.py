@@ -25,11 +25,10 @@ the sensory bounds. Predictions are returned as float32, the type Turn.msg recor
 rebuilt from a bag learns from exactly the values the live one did.
 """
 
-import numba
-import numpy as np
-
 from curiosity_core.growing_array import GrowingArray
 from curiosity_core.neighbours import IncrementalNeighbours
+import numba
+import numpy as np
 
 
 @numba.njit(cache=True, nogil=True)

@@ -26,10 +26,9 @@ later — with midpoint candidates and continuous goals this never happens).
 Ties go to the first (lowest) candidate, as np.argmax does in Explauto.
 """
 
+from curiosity_core.competence import cosine_similarity_matrix
 import numba
 import numpy as np
-
-from curiosity_core.competence import cosine_similarity_matrix
 
 # Variance given to a side with fewer than 2 vectors (the authors' constant).
 SMALL_SIDE_VARIANCE = 100.0

@@ -5,7 +5,7 @@ import dataclasses
 from curiosity_core.agent import CuriosityAgent, InvalidObservation
 from curiosity_core.config import AgentConfig
 from curiosity_core.interest_tree import diff_regions
-from curiosity_core.presets import PRESET_NAMES, preset_config
+from curiosity_core.presets import preset_config, PRESET_NAMES
 import numpy as np
 import pytest
 

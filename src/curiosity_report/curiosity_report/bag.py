@@ -145,10 +145,10 @@ def _tree(snapshots, updates, problems):
             'upper_bounds', 'split_axis', 'split_value', 'point_count', 'point_turn_indices',
             'learning_progress', 'max_leaf_progress')
     settings = max(snapshots, key=lambda t: int(t.turn_index))
-    return dict(turn_index=int(final[0]), split_rule=str(settings.split_rule),
-                max_points_per_region=int(settings.max_points_per_region),
-                axis_names=list(settings.axis_names),
-                regions=[{key: region[key] for key in keys} for region in final[1]])
+    return {'turn_index': int(final[0]), 'split_rule': str(settings.split_rule),
+            'max_points_per_region': int(settings.max_points_per_region),
+            'axis_names': list(settings.axis_names),
+            'regions': [{key: region[key] for key in keys} for region in final[1]]}
 
 
 def _topic_counts(folder):

@@ -41,15 +41,15 @@ def write_report(bag, out=None, notes=()):
     page.write_text(run_page(analysis, notes))
     arena = analysis.arena
     (out / 'metrics.json').write_text(json.dumps(
-        dict(run=run.name, preset=run.metadata.get('preset'), metrics=analysis.metrics,
-             leaves=analysis.alignment['leaves'],
-             # Per object: chance (arena or estimate) and share of turns; beside the metrics,
-             # whose keys are the same for every arena.
-             arena=dict(source=arena['source'] if arena else None,
-                        sha256=arena['sha256'] if arena else None,
-                        chance_source=analysis.metrics['object_view_chance_source'],
-                        object_chance=analysis.object_chance,
-                        object_turn_share=analysis.object_turns)),
+        {'run': run.name, 'preset': run.metadata.get('preset'), 'metrics': analysis.metrics,
+         'leaves': analysis.alignment['leaves'],
+         # Per object: chance (arena or estimate) and share of turns; beside the metrics,
+         # whose keys are the same for every arena.
+         'arena': {'source': arena['source'] if arena else None,
+                   'sha256': arena['sha256'] if arena else None,
+                   'chance_source': analysis.metrics['object_view_chance_source'],
+                   'object_chance': analysis.object_chance,
+                   'object_turn_share': analysis.object_turns}},
         indent=1, sort_keys=True, default=float))
     return page, analysis.metrics
 
@@ -62,13 +62,13 @@ def write_comparison(entries, out, notes=()):
     """
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    rows = [dict(label=label, preset=preset or label, metrics=metrics,
-                 report=os.path.relpath(page, out)) for label, preset, page, metrics in entries]
+    rows = [{'label': label, 'preset': preset or label, 'metrics': metrics,
+             'report': os.path.relpath(page, out)} for label, preset, page, metrics in entries]
     comparison_plot(rows, out / 'comparison.png')
     page = out / 'comparison.md'
     page.write_text(comparison_page(rows, notes))
     (out / 'comparison.json').write_text(json.dumps(
-        [dict(label=r['label'], preset=r['preset'], metrics=r['metrics']) for r in rows],
+        [{'label': r['label'], 'preset': r['preset'], 'metrics': r['metrics']} for r in rows],
         indent=1, sort_keys=True, default=float))
     return page
 

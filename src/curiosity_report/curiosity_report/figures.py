@@ -84,10 +84,10 @@ def grid_figure(analysis):
     ok = analysis.ok
     seen = [t for t in ok if labels.get(t.index) not in (None, NONE)]
     blank = [t for t in ok if labels.get(t.index) in (None, NONE)]
-    for group, style in ((blank, dict(c='white', edgecolors='black', label='goal: nothing in '
-                                      'view')),
-                         (seen, dict(c='#e4572e', edgecolors='black', label='goal: object in '
-                                     'view'))):
+    for group, style in ((blank, {'c': 'white', 'edgecolors': 'black', 'label': 'goal: nothing in '
+                                  'view'}),
+                         (seen, {'c': '#e4572e', 'edgecolors': 'black', 'label': 'goal: object in '
+                                 'view'})):
         if group:
             ax.scatter([t.goal[0] for t in group], [t.goal[1] for t in group], s=13,
                        linewidths=0.5, zorder=2, **style)
@@ -166,8 +166,8 @@ class _Boxes:
                                                        (box[1] + box[3]) / 2))
         return self.ax.text(x, y, text, ha='center', va='center', fontsize=fontsize,
                             color='white', zorder=4, gid=LEAF_LABEL_GID, clip_on=False,
-                            bbox=dict(boxstyle=f'round,pad={LABEL_PAD}', facecolor='black',
-                                      alpha=0.55, linewidth=0))
+                            bbox={'boxstyle': f'round,pad={LABEL_PAD}', 'facecolor': 'black',
+                                  'alpha': 0.55, 'linewidth': 0})
 
 
 def _number_leaves(fig, ax, leaves, obstacles):
@@ -334,8 +334,8 @@ def polar_figure(analysis, areas=None):
     ticks = np.linspace(d0, d1, 5)
     ax.set_rticks(ticks)
     ax.set_yticklabels([f'{t:.0f} mm' for t in ticks], fontsize=7,
-                       bbox=dict(boxstyle='round,pad=0.1', facecolor='white', alpha=0.8,
-                                 linewidth=0))
+                       bbox={'boxstyle': 'round,pad=0.1', 'facecolor': 'white', 'alpha': 0.8,
+                             'linewidth': 0})
     ax.set_rlabel_position(_quiet_angle([t.goal for t in turns], ticks, origin))
     ax.set_title('goals by rotation (angle) and linear distance (radius:\n'
                  f'{d0:.0f} mm at the inner ring, {d1:.0f} mm at the rim)', fontsize=10)
@@ -395,7 +395,7 @@ def object_share_plot(analysis, path):
                 lw=1.8, label='object in view (ground truth)')
     if ok:
         ax.plot([t.index for t in ok], analysis.perception_share,
-                c='#55a868', lw=1.2, ls='--', label="object kept by perception")
+                c='#55a868', lw=1.2, ls='--', label='object kept by perception')
     if space_share is not None:
         ax.axhline(space_share, c='grey', lw=1.2, ls=':',
                    label=f'chance: {100 * space_share:.0f} % of the motor space sees one '
@@ -437,7 +437,7 @@ def arena_plot(analysis, path):
         label = obj['name'] + (' (marker)' if obj['marker'] else '') + (
             '' if share is None else f'\n{100 * share:.0f} % of commands')
         ax.text(tx, ty, label, fontsize=7.5, ha='center', va='center', zorder=3,
-                bbox=dict(boxstyle='round,pad=0.15', facecolor='white', alpha=0.8, lw=0))
+                bbox={'boxstyle': 'round,pad=0.15', 'facecolor': 'white', 'alpha': 0.8, 'lw': 0})
         ax.add_patch(FancyArrow(x, y, 14 * math.cos(facing), 14 * math.sin(facing),
                                 width=1.5, head_width=8, head_length=6, color='#5a4a44',
                                 zorder=2))

@@ -129,16 +129,17 @@ def leaf_alignment(leaf_rows, labels):
     for leaf in leaf_rows:
         seen = [labels[i] for i in leaf['point_turn_indices'] if i in labels]
         if not seen:
-            rows.append(dict(category_id=leaf['category_id'], turns=0, label=None, purity=None))
+            rows.append({'category_id': leaf['category_id'], 'turns': 0, 'label': None,
+                         'purity': None})
             continue
         names, counts = np.unique(seen, return_counts=True)
         best = int(np.argmax(counts))
-        rows.append(dict(category_id=leaf['category_id'], turns=len(seen),
-                         label=str(names[best]), purity=counts[best] / len(seen)))
+        rows.append({'category_id': leaf['category_id'], 'turns': len(seen),
+                     'label': str(names[best]), 'purity': counts[best] / len(seen)})
         leaf_of += [leaf['category_id']] * len(seen)
         label_of += seen
-    out = dict(leaves=rows, purity=None, ami=None, nmi=None,
-               object_leaves=sum(1 for r in rows if r['label'] not in (None, NONE)))
+    out = {'leaves': rows, 'purity': None, 'ami': None, 'nmi': None,
+           'object_leaves': sum(1 for r in rows if r['label'] not in (None, NONE))}
     if len(label_of) >= 2:
         weights = np.array([r['turns'] for r in rows if r['turns']], float)
         purities = np.array([r['purity'] for r in rows if r['turns']], float)
@@ -228,12 +229,12 @@ def _evaluation_summary(evaluation):
     if not isinstance(evaluation, dict):
         return {}
     table = evaluation.get('paper_table') or []
-    out = dict(wac_categories=len(evaluation.get('evaluated_categories') or []),
-               wac_paper_hits=evaluation.get('paper_exact_hits'), wac_paper_rows=len(table),
-               wac_exact_accuracy=evaluation.get('exact_accuracy'),
-               wac_same_object_accuracy=evaluation.get('same_object_accuracy'),
-               wac_random_baseline=evaluation.get('random_baseline'),
-               wac_shuffled_exact_accuracy=evaluation.get('shuffled_exact_accuracy'))
+    out = {'wac_categories': len(evaluation.get('evaluated_categories') or []),
+           'wac_paper_hits': evaluation.get('paper_exact_hits'), 'wac_paper_rows': len(table),
+           'wac_exact_accuracy': evaluation.get('exact_accuracy'),
+           'wac_same_object_accuracy': evaluation.get('same_object_accuracy'),
+           'wac_random_baseline': evaluation.get('random_baseline'),
+           'wac_shuffled_exact_accuracy': evaluation.get('shuffled_exact_accuracy')}
     for name in ('exact_accuracy', 'same_object_accuracy'):
         low, high = interval(evaluation.get(f'{name}_ci'))
         out[f'wac_{name}_ci_low'], out[f'wac_{name}_ci_high'] = low, high
@@ -265,9 +266,9 @@ def _layout_object(raw):
     facing = raw.get('facing_deg')
     facing = math.degrees(math.atan2(-y, -x)) if facing is None else float(facing)
     width, height = (float(v) for v in raw['size_mm'])
-    return dict(name=str(raw['name']), look=str(raw.get('look', '')), position=(x, y),
-                facing_deg=facing, size_mm=(width, height), where=_where(raw),
-                image=str(raw.get('image') or ''), marker=bool(raw.get('marker', False)))
+    return {'name': str(raw['name']), 'look': str(raw.get('look', '')), 'position': (x, y),
+            'facing_deg': facing, 'size_mm': (width, height), 'where': _where(raw),
+            'image': str(raw.get('image') or ''), 'marker': bool(raw.get('marker', False))}
 
 
 def arena_summary(arena, notes=None):
@@ -289,7 +290,7 @@ def arena_summary(arena, notes=None):
             raise ValueError
     except (TypeError, ValueError):
         if notes is not None:
-            notes.append(f'The arena layout\'s arena.size_mm {size!r} is not [x, y]: drawn '
+            notes.append(f"The arena layout's arena.size_mm {size!r} is not [x, y]: drawn "
                          'at the default size.')
         size = ARENA_SIZE_MM
     objects = []
@@ -303,11 +304,11 @@ def arena_summary(arena, notes=None):
     shares = arena.get('object_shares')
     shares = {str(k): finite(v) for k, v in shares.items()} if isinstance(shares, dict) else {}
     source = str(arena.get('source') or '')
-    return dict(source=source, file=pathlib.PurePath(source).name if source else '',
-                sha256=str(arena.get('sha256') or ''), size_mm=size, objects=objects,
-                chance=finite(arena.get('object_in_view_share')),
-                object_shares={k: v for k, v in shares.items() if v is not None},
-                grid=arena.get('grid') if isinstance(arena.get('grid'), dict) else {})
+    return {'source': source, 'file': pathlib.PurePath(source).name if source else '',
+            'sha256': str(arena.get('sha256') or ''), 'size_mm': size, 'objects': objects,
+            'chance': finite(arena.get('object_in_view_share')),
+            'object_shares': {k: v for k, v in shares.items() if v is not None},
+            'grid': arena.get('grid') if isinstance(arena.get('grid'), dict) else {}}
 
 
 def view_chance(arena, grid):
@@ -345,7 +346,7 @@ def _given_matrix(value, what, notes):
         if matrix.shape != (len(labels), len(labels)) or not np.all(np.isfinite(matrix)):
             raise ValueError(f'a {matrix.shape} matrix for {len(labels)} labels')
     except (KeyError, TypeError, ValueError) as error:
-        notes.append(f'The WAC evaluation\'s {what} is unusable ({error}): computed from its '
+        notes.append(f"The WAC evaluation's {what} is unusable ({error}): computed from its "
                      'predictions instead.')
         return None
     return labels, matrix.astype(int)
@@ -391,8 +392,8 @@ def category_confusion(evaluation, majority, notes):
     if found is None:
         return None
     labels, matrix, source = found
-    return dict(labels=labels, names=[majority.get(int(c), '?') if _is_int(c) else '?'
-                                      for c in labels], matrix=matrix, source=source)
+    return {'labels': labels, 'names': [majority.get(int(c), '?') if _is_int(c) else '?'
+                                        for c in labels], 'matrix': matrix, 'source': source}
 
 
 def _is_int(value):
@@ -413,8 +414,8 @@ def object_confusion(evaluation, notes):
     if found is None:
         return None
     labels, matrix, source = found
-    return dict(labels=[str(v) for v in labels], names=[str(v) for v in labels], matrix=matrix,
-                source=source)
+    return {'labels': [str(v) for v in labels], 'names': [str(v) for v in labels],
+            'matrix': matrix, 'source': source}
 
 
 BIN_KEYS = ('low', 'high', 'count', 'mean_confidence', 'accuracy')
@@ -431,13 +432,13 @@ def reliability_bins(evaluation, notes):
             entry = dict(zip(BIN_KEYS, entry))
         if not isinstance(entry, dict) or finite(entry.get('low')) is None \
                 or finite(entry.get('high')) is None:
-            notes.append(f'The WAC evaluation\'s reliability bin {entry!r} is not '
+            notes.append(f"The WAC evaluation's reliability bin {entry!r} is not "
                          '{low, high, count, mean_confidence, accuracy}: no reliability diagram.')
             return None
-        out.append(dict(low=finite(entry['low']), high=finite(entry['high']),
-                        count=int(finite(entry.get('count')) or 0),
-                        mean_confidence=finite(entry.get('mean_confidence')),
-                        accuracy=finite(entry.get('accuracy'))))
+        out.append({'low': finite(entry['low']), 'high': finite(entry['high']),
+                    'count': int(finite(entry.get('count')) or 0),
+                    'mean_confidence': finite(entry.get('mean_confidence')),
+                    'accuracy': finite(entry.get('accuracy'))})
     return out
 
 
@@ -459,9 +460,9 @@ def contact_sheet(leaf_rows, majority, frames, count=SHEET_FRAMES):
     rows = []
     for leaf in sorted(leaf_rows, key=lambda r: r['category_id']):
         with_frame = sorted(i for i in leaf['point_turn_indices'] if i in frames)
-        rows.append(dict(category_id=leaf['category_id'],
-                         object=majority.get(leaf['category_id']),
-                         exemplars=leaf['point_count'], turns=spread(with_frame, count)))
+        rows.append({'category_id': leaf['category_id'],
+                     'object': majority.get(leaf['category_id']),
+                     'exemplars': leaf['point_count'], 'turns': spread(with_frame, count)})
     return rows
 
 
@@ -547,34 +548,35 @@ def _metrics(run, ok, labels, labelled, in_view, leaf_rows, alignment, grid, win
     times = np.array([t.times for t in ok], float).reshape(-1, 3)
     log_times = [t.log_time_s for t in run.turns]
     span = (max(log_times) - min(log_times)) if len(log_times) > 1 else 0.0
-    out = dict(
-        turns=len(run.turns), ok_turns=len(ok), failed_turns=len(run.turns) - len(ok),
-        snapshots=run.tree_count, categories=len(leaf_rows),
-        exemplars_min=min(sizes) if sizes else None,
-        exemplars_mean=float(np.mean(sizes)) if sizes else None,
-        exemplars_max=max(sizes) if sizes else None,
-        paired_turns=len(labels),
-        object_turn_share=turn_share,
-        object_turn_share_first_third=_share(in_view[:third]) if third else None,
-        object_turn_share_last_third=_share(in_view[-third:]) if third else None,
-        object_space_share=space_share,
-        concentration=(turn_share / space_share if turn_share is not None and space_share
-                       else None),
-        perception_object_share=_share(t.object_present for t in ok),
-        perception_agreement=_share(t.object_present == (labels[t.index] != NONE)
-                                    for t in labelled),
-        leaf_purity=alignment['purity'], leaf_ami=alignment['ami'], leaf_nmi=alignment['nmi'],
-        object_leaves=alignment['object_leaves'],
-        mean_learning_progress=_share(t.learning_progress for t in ok),
-        random_goal_share=_share(t.goal_was_random for t in run.turns),
-        turns_per_s=(len(run.turns) - 1) / span if span > 0 else None,
-        motion_time_s=float(times[:, 0].mean()) if len(times) else None,
-        perception_time_s=float(times[:, 1].mean()) if len(times) else None,
-        model_time_s=float(times[:, 2].mean()) if len(times) else None,
-        encoder=ok[0].encoder_name if ok else None,
-        seed=run.turns[0].seed if run.turns else None,
-        split_rule=(run.tree or {}).get('split_rule'),
-        rolling_window=window,
-    )
+    out = {
+        'turns': len(run.turns), 'ok_turns': len(ok), 'failed_turns': len(run.turns) - len(ok),
+        'snapshots': run.tree_count, 'categories': len(leaf_rows),
+        'exemplars_min': min(sizes) if sizes else None,
+        'exemplars_mean': float(np.mean(sizes)) if sizes else None,
+        'exemplars_max': max(sizes) if sizes else None,
+        'paired_turns': len(labels),
+        'object_turn_share': turn_share,
+        'object_turn_share_first_third': _share(in_view[:third]) if third else None,
+        'object_turn_share_last_third': _share(in_view[-third:]) if third else None,
+        'object_space_share': space_share,
+        'concentration': (turn_share / space_share if turn_share is not None and space_share
+                          else None),
+        'perception_object_share': _share(t.object_present for t in ok),
+        'perception_agreement': _share(t.object_present == (labels[t.index] != NONE)
+                                       for t in labelled),
+        'leaf_purity': alignment['purity'], 'leaf_ami': alignment['ami'],
+        'leaf_nmi': alignment['nmi'],
+        'object_leaves': alignment['object_leaves'],
+        'mean_learning_progress': _share(t.learning_progress for t in ok),
+        'random_goal_share': _share(t.goal_was_random for t in run.turns),
+        'turns_per_s': (len(run.turns) - 1) / span if span > 0 else None,
+        'motion_time_s': float(times[:, 0].mean()) if len(times) else None,
+        'perception_time_s': float(times[:, 1].mean()) if len(times) else None,
+        'model_time_s': float(times[:, 2].mean()) if len(times) else None,
+        'encoder': ok[0].encoder_name if ok else None,
+        'seed': run.turns[0].seed if run.turns else None,
+        'split_rule': (run.tree or {}).get('split_rule'),
+        'rolling_window': window,
+    }
     out.update(_evaluation_summary(run.evaluation))
     return out

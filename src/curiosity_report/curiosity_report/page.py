@@ -26,7 +26,7 @@ METRICS = (
     ('exemplars_mean', 'exemplars per category, mean (min / max beside)'),
     ('paired_turns', 'turns paired with their ground truth'),
     ('leaf_purity', "leaf purity: share of a leaf's turns that saw its majority object "
-     "(or nothing), weighted by turns"),
+     '(or nothing), weighted by turns'),
     ('leaf_ami', 'adjusted mutual information, leaf vs object in view (0 chance, 1 exact)'),
     ('object_leaves', 'leaves whose majority saw an object'),
     ('object_turn_share', 'turns that saw an object (ground truth)'),

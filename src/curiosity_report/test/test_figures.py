@@ -163,7 +163,7 @@ def test_without_a_simulated_arena_or_a_provider_the_turns_estimate_the_areas(pa
 def test_a_provider_is_found_by_its_entry_point(tmp_path, monkeypatch):
     (tmp_path / 'fake_views.py').write_text(
         'def provider(layout_yaml, source):\n'
-        '    return lambda rotation, distance: ([\'thing\'], [0.5 if rotation > 0 else 0.0])\n')
+        "    return lambda rotation, distance: (['thing'], [0.5 if rotation > 0 else 0.0])\n")
     info = tmp_path / 'fake_views-1.0.dist-info'
     info.mkdir()
     (info / 'METADATA').write_text('Metadata-Version: 2.1\nName: fake_views\nVersion: 1.0\n')
@@ -181,8 +181,8 @@ def test_a_provider_is_found_by_its_entry_point(tmp_path, monkeypatch):
 def _analysis(leaves=SEED0_LEAVES, turns=60, arena=None, view_map=None):
     goals = [(-170 + (37 * i) % 340, -75 + (23 * i) % 150) for i in range(turns)]
     ok = [types.SimpleNamespace(index=i, goal=g) for i, g in enumerate(goals)]
-    rows = [dict(category_id=c, lower_bounds=list(lo), upper_bounds=list(hi),
-                 learning_progress=0.01 * (c % 5)) for c, lo, hi in leaves]
+    rows = [{'category_id': c, 'lower_bounds': list(lo), 'upper_bounds': list(hi),
+             'learning_progress': 0.01 * (c % 5)} for c, lo, hi in leaves]
     run = types.SimpleNamespace(name='thin-leaves', turns=ok, arena=arena)
     return types.SimpleNamespace(
         run=run, bounds=MOTOR_BOUNDS, leaves=rows, ok=ok, failed=[], view_map=view_map,
@@ -224,7 +224,7 @@ def test_the_grid_plots_numbers_do_not_overlap(leaves):
     assert not any(_overlap(b, legend) for b in boxes)
     numbered = sorted(int(t.get_text()) for t in texts)
     note = ' '.join(t.get_text() for t in fig.texts)
-    missing = sorted(set(c for c, _, _ in leaves) - set(numbered))
+    missing = sorted({c for c, _, _ in leaves} - set(numbered))
     assert len(numbered) == len(set(numbered))
     if missing:
         assert f"no room to number categories {', '.join(map(str, missing))}" in note

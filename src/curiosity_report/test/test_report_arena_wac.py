@@ -50,8 +50,8 @@ NEW_KEYS = ('wac_exact_accuracy_ci_low', 'wac_exact_accuracy_ci_high',
 
 
 def _evaluation(**fields):
-    predictions = [dict(turn_index=i, actual=a, predicted=p, confidence=c, actual_object=ao,
-                        predicted_object=po)
+    predictions = [{'turn_index': i, 'actual': a, 'predicted': p, 'confidence': c,
+                    'actual_object': ao, 'predicted_object': po}
                    for i, (a, p, c, ao, po) in enumerate(PREDICTIONS)]
     return dict(EVALUATION, predictions=predictions, **fields)
 
@@ -61,9 +61,9 @@ def _frames():
     out = []
     for i in range(len(GOALS)):
         t = 1.0 + 0.5 * i
-        out.append((FRAME_TOPIC, t + 0.001, dict(
-            header=stamp(t), height=24, width=32, encoding='rgb8', step=96,
-            data=np.full(24 * 96, 20 * i, np.uint8))))
+        out.append((FRAME_TOPIC, t + 0.001, {
+            'header': stamp(t), 'height': 24, 'width': 32, 'encoding': 'rgb8', 'step': 96,
+            'data': np.full(24 * 96, 20 * i, np.uint8)}))
     return out
 
 
@@ -81,7 +81,7 @@ def with_arena(monkeypatch):
 
 
 def _bag(tmp_path, name='run', evaluation=None, frames=True):
-    messages = [m for m in _messages(evaluation=evaluation is None)]
+    messages = list(_messages(evaluation=evaluation is None))
     if evaluation is not None:
         messages.append(('/grounding/evaluation', 9.0, evaluation))
     if frames:
@@ -235,7 +235,7 @@ def test_the_contact_sheet_shows_the_frames_of_each_category(tmp_path, frames_wr
 
 
 def test_contact_sheet_rows_spread_over_a_category():
-    leaf = dict(category_id=5, point_count=30, point_turn_indices=list(range(100, 130)))
+    leaf = {'category_id': 5, 'point_count': 30, 'point_turn_indices': list(range(100, 130))}
     frames = {i: None for i in range(100, 130) if i != 101}
     rows = contact_sheet([leaf], {5: 'duck'}, frames)
     # 29 turns with a frame (101 has none): the 1st, 5th, ... 29th of them.

@@ -32,21 +32,21 @@ EVALUATION = {'paper_exact_hits': 1, 'paper_table': [
 
 
 def _region(id_, parent, low, high, leaf, category=-1, turns=(), progress=0.0, **extra):
-    return dict(id=id_, parent_id=parent, is_leaf=leaf, category_id=category,
-                lower_bounds=low, upper_bounds=high, point_count=len(turns),
-                point_turn_indices=list(turns), learning_progress=progress,
-                lower_child_id=extra.get('lower', -1), upper_child_id=extra.get('upper', -1),
-                split_axis=extra.get('axis', -1), split_value=extra.get('value', 0.0),
-                depth=0 if parent < 0 else 1, max_leaf_progress=progress)
+    return {'id': id_, 'parent_id': parent, 'is_leaf': leaf, 'category_id': category,
+            'lower_bounds': low, 'upper_bounds': high, 'point_count': len(turns),
+            'point_turn_indices': list(turns), 'learning_progress': progress,
+            'lower_child_id': extra.get('lower', -1), 'upper_child_id': extra.get('upper', -1),
+            'split_axis': extra.get('axis', -1), 'split_value': extra.get('value', 0.0),
+            'depth': 0 if parent < 0 else 1, 'max_leaf_progress': progress}
 
 
 def _tree(turn_index):
-    return dict(header=stamp(turn_index), turn_index=turn_index, split_rule='variance_cosine',
-                max_points_per_region=30, axis_names=['rotation_deg', 'distance_mm'],
-                regions=[_region(0, -1, [-180, -80], [180, 80], False, lower=1, upper=2,
-                                 axis=0, value=0.0, progress=0.2),
-                         _region(1, 0, [-180, -80], [0, 80], True, 1, range(4), 0.2),
-                         _region(2, 0, [0, -80], [180, 80], True, 2, range(4, 8), 0.05)])
+    return {'header': stamp(turn_index), 'turn_index': turn_index, 'split_rule': 'variance_cosine',
+            'max_points_per_region': 30, 'axis_names': ['rotation_deg', 'distance_mm'],
+            'regions': [_region(0, -1, [-180, -80], [180, 80], False, lower=1, upper=2,
+                                axis=0, value=0.0, progress=0.2),
+                        _region(1, 0, [-180, -80], [0, 80], True, 1, range(4), 0.2),
+                        _region(2, 0, [0, -80], [180, 80], True, 2, range(4, 8), 0.05)]}
 
 
 def _messages(frame_indices=True, evaluation=True):
@@ -54,25 +54,26 @@ def _messages(frame_indices=True, evaluation=True):
     for i, ((rot, dist), view) in enumerate(zip(GOALS, VIEWS)):
         t = 1.0 + 0.5 * i
         heading = np.radians(rot)
-        pose = dict(x_mm=dist * np.cos(heading), y_mm=dist * np.sin(heading), heading_deg=rot)
+        pose = {'x_mm': dist * np.cos(heading), 'y_mm': dist * np.sin(heading), 'heading_deg': rot}
         frame = 100 + i if frame_indices else 0
         names, areas = ([], []) if view is None else ([view[0]], [view[1]])
-        out.append(('/cozmo/ground_truth', t - 0.2, dict(
-            header=stamp(t - 0.2), frame_index=100 + i, object_names=names,
-            visible_fractions=[1.0] * len(names), image_area_fractions=areas, pose=pose)))
+        out.append(('/cozmo/ground_truth', t - 0.2, {
+            'header': stamp(t - 0.2), 'frame_index': 100 + i, 'object_names': names,
+            'visible_fractions': [1.0] * len(names), 'image_area_fractions': areas, 'pose': pose}))
         # A frame streamed at the centre after the return: the pose pairing must skip it.
-        out.append(('/cozmo/ground_truth', t - 0.1, dict(
-            header=stamp(t - 0.1), frame_index=200 + i, object_names=[],
-            visible_fractions=[], image_area_fractions=[], pose={})))
+        out.append(('/cozmo/ground_truth', t - 0.1, {
+            'header': stamp(t - 0.1), 'frame_index': 200 + i, 'object_names': [],
+            'visible_fractions': [], 'image_area_fractions': [], 'pose': {}}))
         failed = i == 8
-        out.append(('/curiosity/turn', t, dict(
-            header=stamp(t), index=i, seed=3, goal={'rotation_deg': rot, 'distance_mm': dist},
-            executed={} if failed else {'rotation_deg': rot, 'distance_mm': dist},
-            frame_index=frame, object_present=view is not None and view[1] > 0.002,
-            competence=0.5, learning_progress=0.1 * (i % 3), region_id=1 + (rot >= 0),
-            category_id=1 + (rot >= 0), region_count=1 if i < 4 else 2, status=1 if failed
-            else 0, encoder_name='presence', motion_time_s=0.01, perception_time_s=0.02,
-            model_time_s=0.003)))
+        out.append(('/curiosity/turn', t, {
+            'header': stamp(t), 'index': i, 'seed': 3,
+            'goal': {'rotation_deg': rot, 'distance_mm': dist},
+            'executed': {} if failed else {'rotation_deg': rot, 'distance_mm': dist},
+            'frame_index': frame, 'object_present': view is not None and view[1] > 0.002,
+            'competence': 0.5, 'learning_progress': 0.1 * (i % 3), 'region_id': 1 + (rot >= 0),
+            'category_id': 1 + (rot >= 0), 'region_count': 1 if i < 4 else 2, 'status': 1 if failed
+            else 0, 'encoder_name': 'presence', 'motion_time_s': 0.01, 'perception_time_s': 0.02,
+            'model_time_s': 0.003}))
         out.append(('/curiosity/interest_tree', t + 0.01, _tree(i)))
     if evaluation:
         out.append(('/grounding/evaluation', 9.0, EVALUATION))

@@ -22,7 +22,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from sensor_msgs.msg import Image
 from std_msgs.msg import String
 
-from .annotate import Annotation, annotate, frame_to_rgb, FrameError, words_from_lexicon
+from .annotate import annotate, Annotation, frame_to_rgb, FrameError, words_from_lexicon
 from .pairing import FRAME, OBSERVATION, parts_of, StampPairer, TURN
 from .topics import ANNOTATED_IMAGE_TOPIC
 
@@ -66,7 +66,7 @@ class AnnotatorNode(Node):
     def __init__(self):
         super().__init__('annotator')
         self.declare_parameter('buffer_turns', 16, ParameterDescriptor(
-            description="turns held while their frame, observation and Turn come together "
+            description='turns held while their frame, observation and Turn come together '
                         "(also each subscription's depth); a turn still incomplete when this "
                         'many newer ones arrived is dropped',
             integer_range=int_range(1, 100), read_only=True))

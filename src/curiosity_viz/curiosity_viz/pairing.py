@@ -8,7 +8,7 @@ turn's own message says which other parts it comes with (a failed motion has no 
 perception no observation), so a turn is complete as soon as they are all there.
 """
 
-from collections import OrderedDict, deque
+from collections import deque, OrderedDict
 
 from curiosity_common import status as turn_status
 

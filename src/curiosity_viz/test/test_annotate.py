@@ -4,7 +4,7 @@
 import json
 
 from curiosity_common import status
-from curiosity_viz.annotate import (Annotation, annotate, ascii_text, BOX_COLOUR, caption,
+from curiosity_viz.annotate import (annotate, Annotation, ascii_text, BOX_COLOUR, caption,
                                     clip_box, frame_to_rgb, FrameError, LINE_HEIGHT,
                                     words_from_lexicon)
 import numpy as np
@@ -19,8 +19,8 @@ def _frame(value=230):
 
 
 def _seen(**changes):
-    values = dict(turn_index=7, region_id=3, category_id=2, object_present=True,
-                  box=(100, 80, 60, 50), confidence=0.9, mask_area_fraction=0.031)
+    values = {'turn_index': 7, 'region_id': 3, 'category_id': 2, 'object_present': True,
+              'box': (100, 80, 60, 50), 'confidence': 0.9, 'mask_area_fraction': 0.031}
     values.update(changes)
     return Annotation(**values)
 

@@ -25,7 +25,7 @@ class CategoryTreeError(ValueError):
 class Node:
     """One region of the tree: its id, parent, whether it is a leaf, category and turns."""
 
-    id: int
+    region_id: int
     parent_id: int
     is_leaf: bool
     category_id: int
@@ -67,76 +67,79 @@ class CategoryTree:
             node = Node(int(_field(region, 'id')), int(_field(region, 'parent_id')),
                         bool(_field(region, 'is_leaf')), int(_field(region, 'category_id')),
                         tuple(int(t) for t in _field(region, 'point_turn_indices')))
-            if node.id < 0:
-                raise CategoryTreeError(f'region id {node.id} is negative')
-            if node.id in self.nodes:
-                raise CategoryTreeError(f'region id {node.id} appears twice')
-            self.nodes[node.id] = node
+            if node.region_id < 0:
+                raise CategoryTreeError(f'region id {node.region_id} is negative')
+            if node.region_id in self.nodes:
+                raise CategoryTreeError(f'region id {node.region_id} appears twice')
+            self.nodes[node.region_id] = node
             lower = _field(region, 'lower_child_id', None)
             upper = _field(region, 'upper_child_id', None)
             if lower is not None or upper is not None:
-                named_children[node.id] = tuple(
+                named_children[node.region_id] = tuple(
                     -1 if c is None else int(c) for c in (lower, upper))
         for node in self.nodes.values():
             if node.parent_id != -1 and node.parent_id not in self.nodes:
-                raise CategoryTreeError(f'region {node.id} names parent {node.parent_id}, '
+                raise CategoryTreeError(f'region {node.region_id} names parent {node.parent_id}, '
                                         'which is not in the tree')
-        roots = [n.id for n in self.nodes.values() if n.parent_id == -1]
+        roots = [n.region_id for n in self.nodes.values() if n.parent_id == -1]
         if len(roots) != 1:
             raise CategoryTreeError(f'expected one root region, found {len(roots)}: {roots}')
         self.root_id = roots[0]
         self.children = {node_id: [] for node_id in self.nodes}
         for node in self.nodes.values():
             if node.parent_id >= 0:
-                self.children[node.parent_id].append(node.id)
+                self.children[node.parent_id].append(node.region_id)
         if self._reachable() != len(self.nodes):
             raise CategoryTreeError('some regions are not reachable from the root (a cycle)')
         for node in self.nodes.values():
-            self._check_children(node, named_children.get(node.id))
+            self._check_children(node, named_children.get(node.region_id))
         self._leaf_by_category = {}
         leaf_of_turn = {}
         for node in self.nodes.values():
             if not node.is_leaf:
                 continue
             if node.category_id < 0:
-                raise CategoryTreeError(f'leaf {node.id} has category id {node.category_id}')
+                raise CategoryTreeError(
+                    f'leaf {node.region_id} has category id {node.category_id}')
             if node.category_id in self._leaf_by_category:
                 raise CategoryTreeError(f'category id {node.category_id} on two leaves')
-            self._leaf_by_category[node.category_id] = node.id
+            self._leaf_by_category[node.category_id] = node.region_id
             for turn in node.point_turn_indices:
-                other = leaf_of_turn.setdefault(turn, node.id)
-                if other != node.id:
+                other = leaf_of_turn.setdefault(turn, node.region_id)
+                if other != node.region_id:
                     raise CategoryTreeError(
-                        f'turn {turn} is a point of two leaves: regions {other} and {node.id}')
+                        f'turn {turn} is a point of two leaves: '
+                        f'regions {other} and {node.region_id}')
             if len(set(node.point_turn_indices)) != len(node.point_turn_indices):
                 seen = set()
                 twice = next(t for t in node.point_turn_indices if t in seen or seen.add(t))
-                raise CategoryTreeError(f'turn {twice} is twice a point of leaf {node.id}')
+                raise CategoryTreeError(f'turn {twice} is twice a point of leaf {node.region_id}')
         self._leaf_order = None         # built on the first ring request (see _index)
         self._span = None
         self._rings = None
 
     def _check_children(self, node, named):
-        children = self.children[node.id]
+        children = self.children[node.region_id]
         if node.is_leaf and children:
-            raise CategoryTreeError(f'leaf region {node.id} has child regions {children}')
+            raise CategoryTreeError(f'leaf region {node.region_id} has child regions {children}')
         if not node.is_leaf and not children:
-            raise CategoryTreeError(f'inner region {node.id} has no child regions')
+            raise CategoryTreeError(f'inner region {node.region_id} has no child regions')
         if named is None:
             return
         if node.is_leaf:
             if named != (-1, -1):
                 raise CategoryTreeError(
-                    f'leaf region {node.id} names child ids {named[0]} and {named[1]}; '
+                    f'leaf region {node.region_id} names child ids {named[0]} and {named[1]}; '
                     'a leaf has none (-1)')
             return
         for child in named:
             if child != -1 and child not in self.nodes:
-                raise CategoryTreeError(f'region {node.id} names child {child}, '
+                raise CategoryTreeError(f'region {node.region_id} names child {child}, '
                                         'which is not in the tree')
         if -1 in named or sorted(named) != sorted(children):
             raise CategoryTreeError(
-                f'inner region {node.id} names child ids {named[0]} and {named[1]}, but the '
+                f'inner region {node.region_id} names child ids {named[0]} and {named[1]}, '
+                'but the '
                 f'regions naming it as their parent are {sorted(children)}')
 
     @classmethod
@@ -185,7 +188,7 @@ class CategoryTree:
             node = self.nodes[stack.pop()]
             if node.is_leaf:
                 out.append(node.category_id)
-            stack.extend(self.children[node.id])
+            stack.extend(self.children[node.region_id])
         return sorted(out)
 
     def _index(self):

@@ -72,9 +72,9 @@ def offline_grounder(bag, sets=None, recorded_parameters=True):
     if recorded_parameters and isinstance(loaded.evaluation, dict):
         recorded = from_evaluation(loaded.evaluation)
         values.update(recorded)
-        sources.update({name: 'recorded' for name in recorded})
+        sources.update(dict.fromkeys(recorded, 'recorded'))
     values.update(sets or {})
-    sources.update({name: '--set' for name in sets or {}})
+    sources.update(dict.fromkeys(sets or {}, '--set'))
     try:
         grounder.parameters = grounding_parameters(values)
     except ValueError as error:
@@ -158,7 +158,7 @@ def _run(body):
 
 def evaluate_main(argv=None):
     """Print the WAC evaluation: of a bag, offline, or of the running wac node."""
-    parser = _parser('evaluate', 'The WAC evaluation as Markdown: of a run\'s bag (offline) or '
+    parser = _parser('evaluate', "The WAC evaluation as Markdown: of a run's bag (offline) or "
                      'of the running wac node.')
     parser.add_argument('--set', action='append', default=[], metavar='NAME=VALUE',
                         help="a wac parameter (BAG only), past the recorded evaluation's, e.g. "
@@ -197,7 +197,7 @@ def evaluate_main(argv=None):
 
 def categories_main(argv=None):
     """Print the categories (id, word, region, exemplars, object): of a bag or of the wac node."""
-    parser = _parser('categories', 'The categories of a run, to teach words: of a run\'s bag '
+    parser = _parser('categories', "The categories of a run, to teach words: of a run's bag "
                      '(offline) or of the running wac node.')
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
 

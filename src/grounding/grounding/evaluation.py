@@ -77,7 +77,7 @@ class CategorySummary:
     exemplars: int
     train: int
     test: int
-    object: object = None
+    object: object = None               # noqa: A003 (a JSON key readers use, via asdict)
     purity: object = None               # float in [0, 1], or None without ground truth
     hits: int = 0
     trained: bool = False

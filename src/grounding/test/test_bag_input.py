@@ -59,24 +59,25 @@ def _bag(tmp_path, run, evaluation=None, lexicon=None, failed=(7,), name='run'):
         t = 1.0 + 0.1 * turn
         name_in_view = run['objects'][i]
         names = [] if name_in_view == 'none' else [name_in_view]
-        messages.append(('/cozmo/ground_truth', t, dict(
-            header=stamp(t), frame_index=run['frames'][turn], object_names=names,
-            image_area_fractions=[0.3] * len(names), visible_fractions=[1.0] * len(names))))
-        messages.append(('/curiosity/turn', t + 0.01, dict(
-            header=stamp(t), index=turn, frame_index=run['frames'][turn],
-            observed_vector=np.float32(run['X'][i]), status=0)))
+        messages.append(('/cozmo/ground_truth', t, {
+            'header': stamp(t), 'frame_index': run['frames'][turn], 'object_names': names,
+            'image_area_fractions': [0.3] * len(names), 'visible_fractions': [1.0] * len(names)}))
+        messages.append(('/curiosity/turn', t + 0.01, {
+            'header': stamp(t), 'index': turn, 'frame_index': run['frames'][turn],
+            'observed_vector': np.float32(run['X'][i]), 'status': 0}))
     for turn in failed:                  # a failed turn: never an exemplar
-        messages.append(('/curiosity/turn', 0.5, dict(
-            header=stamp(0.5), index=1000 + turn, status=2, status_message='time-out')))
+        messages.append(('/curiosity/turn', 0.5, {
+            'header': stamp(0.5), 'index': 1000 + turn, 'status': 2,
+            'status_message': 'time-out'}))
     bounds = _bounds(run['regions'])
     regions = [dict(region, lower_bounds=bounds[region['id']][0],
                     upper_bounds=bounds[region['id']][1],
                     point_count=len(region['point_turn_indices']))
                for region in run['regions']]
     last = len(run['turns']) - 1
-    messages.append(('/curiosity/interest_tree', 1.0 + 0.1 * last + 0.02, dict(
-        header=stamp(1.0), turn_index=last, axis_names=['rotation_deg', 'distance_mm'],
-        regions=regions)))
+    messages.append(('/curiosity/interest_tree', 1.0 + 0.1 * last + 0.02, {
+        'header': stamp(1.0), 'turn_index': last, 'axis_names': ['rotation_deg', 'distance_mm'],
+        'regions': regions}))
     if lexicon is not None:
         messages.append(('/grounding/lexicon', 20.0, lexicon.to_dict()))
     if evaluation is not None:

@@ -5,8 +5,8 @@ import os
 
 from grounding.node import WacNode
 import pytest
-from rclpy.parameter import Parameter
 import rclpy
+from rclpy.parameter import Parameter
 
 DOMAIN_ID = int(os.environ.get('GROUNDING_TEST_DOMAIN_ID', '171'))
 

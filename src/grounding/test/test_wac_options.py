@@ -162,15 +162,15 @@ def test_all_right_calibration_gives_one_smoothed_rate():
 
 
 @pytest.mark.parametrize('options,reason', [
-    (dict(negatives='near'), "negatives must be one of 'rings', 'all', 'mix'; got 'near'"),
-    (dict(select_C='grid'), "select_C must be one of 'fixed', 'cv'"),
-    (dict(confidence='softmax'), "confidence must be one of 'max', 'normalised'"),
-    (dict(calibration='beta'), "calibration must be one of 'sigmoid', 'isotonic'"),
-    (dict(C_grid=[]), 'C_grid must hold at least one finite C > 0'),
-    (dict(C_grid=[1.0, -2.0]), r'C_grid must hold at least one finite C > 0, got \[1.0, -2.0\]'),
-    (dict(C_grid='abc'), 'C_grid must be a list of numbers'),
-    (dict(cv_folds=1), 'cv_folds must be >= 2'),
-    (dict(scale_features='yes'), 'scale_features must be true or false'),
+    ({'negatives': 'near'}, "negatives must be one of 'rings', 'all', 'mix'; got 'near'"),
+    ({'select_C': 'grid'}, "select_C must be one of 'fixed', 'cv'"),
+    ({'confidence': 'softmax'}, "confidence must be one of 'max', 'normalised'"),
+    ({'calibration': 'beta'}, "calibration must be one of 'sigmoid', 'isotonic'"),
+    ({'C_grid': []}, 'C_grid must hold at least one finite C > 0'),
+    ({'C_grid': [1.0, -2.0]}, r'C_grid must hold at least one finite C > 0, got \[1.0, -2.0\]'),
+    ({'C_grid': 'abc'}, 'C_grid must be a list of numbers'),
+    ({'cv_folds': 1}, 'cv_folds must be >= 2'),
+    ({'scale_features': 'yes'}, 'scale_features must be true or false'),
 ])
 def test_bad_options_are_refused_naming_them(options, reason):
     with pytest.raises(ValueError, match=reason):
@@ -181,8 +181,8 @@ def test_bad_options_are_refused_naming_them(options, reason):
 def test_no_held_out_row_ever_reaches_an_estimators_fit(monkeypatch, scale):
     run = synthetic_run(n_categories=6, per_category=15, dim=6, separation=1.0, seed=9)
     rings = CategoryTree(run['regions']).all_neighbour_rings()
-    options = dict(seed=4, negatives='mix', select_C='cv', C_grid=(0.1, 1.0), cv_folds=3,
-                   confidence='calibrated', scale_features=scale)
+    options = {'seed': 4, 'negatives': 'mix', 'select_C': 'cv', 'C_grid': (0.1, 1.0),
+               'cv_folds': 3, 'confidence': 'calibrated', 'scale_features': scale}
     held = sorted(p.turn_index for p in evaluate(run['X'], run['y'], run['turns'], None,
                                                  rings, **options).predictions)
     rows = [int(np.flatnonzero(run['turns'] == t)[0]) for t in held]

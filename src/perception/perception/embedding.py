@@ -36,7 +36,7 @@ def torch_device(device):
     import torch
     if device != 'cpu' and not torch.cuda.is_available():
         raise ValueError(f"parameter 'device' is '{device}' but torch sees no CUDA device "
-                         "(use device:=cpu)")
+                         '(use device:=cpu)')
     return torch.device(device)
 
 

@@ -23,10 +23,8 @@ Two options, both off by default so that the paper's presets keep their vectors 
 from dataclasses import dataclass, field, fields
 import typing
 
-import numpy as np
-
 from curiosity_common.nothing_seen import is_nothing_seen, nothing_seen_vector
-
+import numpy as np
 from perception.detection import from_box
 from perception.positional import NO_BOX_FEATURES, position_features
 

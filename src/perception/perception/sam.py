@@ -24,12 +24,12 @@ from perception.embedding import require_modules, torch_device
 
 # segment-anything's three published architectures (build_sam.py); tests add a tiny one.
 ARCHITECTURES = {
-    'vit_h': dict(encoder_embed_dim=1280, encoder_depth=32, encoder_num_heads=16,
-                  encoder_global_attn_indexes=[7, 15, 23, 31]),
-    'vit_l': dict(encoder_embed_dim=1024, encoder_depth=24, encoder_num_heads=16,
-                  encoder_global_attn_indexes=[5, 11, 17, 23]),
-    'vit_b': dict(encoder_embed_dim=768, encoder_depth=12, encoder_num_heads=12,
-                  encoder_global_attn_indexes=[2, 5, 8, 11]),
+    'vit_h': {'encoder_embed_dim': 1280, 'encoder_depth': 32, 'encoder_num_heads': 16,
+              'encoder_global_attn_indexes': [7, 15, 23, 31]},
+    'vit_l': {'encoder_embed_dim': 1024, 'encoder_depth': 24, 'encoder_num_heads': 16,
+              'encoder_global_attn_indexes': [5, 11, 17, 23]},
+    'vit_b': {'encoder_embed_dim': 768, 'encoder_depth': 12, 'encoder_num_heads': 12,
+              'encoder_global_attn_indexes': [2, 5, 8, 11]},
 }
 MEAN_PIXEL_THRESHOLD = 191.25
 

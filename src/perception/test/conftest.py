@@ -20,8 +20,8 @@ os.environ.setdefault('HF_HUB_OFFLINE', '1')
 os.environ.setdefault('TRANSFORMERS_OFFLINE', '1')
 
 NO_MODELS = 'needs the optional model group (ros2_ws/bootstrap.sh without --without models)'
-TINY_SAM = dict(encoder_embed_dim=16, encoder_depth=1, encoder_num_heads=1,
-                encoder_global_attn_indexes=[0])
+TINY_SAM = {'encoder_embed_dim': 16, 'encoder_depth': 1, 'encoder_num_heads': 1,
+            'encoder_global_attn_indexes': [0]}
 
 
 @pytest.fixture(scope='session', autouse=True)

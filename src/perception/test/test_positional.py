@@ -5,7 +5,7 @@ import numpy as np
 from perception.clip import ClipEmbedder
 from perception.detection import from_box
 from perception.pipeline import Perception, PerceptionConfig
-from perception.positional import NO_BOX_FEATURES, position_features, POSITION_FEATURES
+from perception.positional import NO_BOX_FEATURES, POSITION_FEATURES, position_features
 from perception.presence import PresenceEmbedder
 from perception.synthetic import arena_frame
 import pytest

@@ -49,10 +49,10 @@ def test_a_full_clip_checkpoint_loads_its_vision_tower(tmp_path, scene):
     transformers = pytest.importorskip('transformers', reason=NO_MODELS)
     CLIPConfig, CLIPModel = transformers.CLIPConfig, transformers.CLIPModel
     config = CLIPConfig(
-        text_config=dict(hidden_size=32, intermediate_size=64, num_hidden_layers=1,
-                         num_attention_heads=2, vocab_size=100, max_position_embeddings=16),
-        vision_config=dict(hidden_size=32, intermediate_size=64, num_hidden_layers=1,
-                           num_attention_heads=2, image_size=32, patch_size=8),
+        text_config={'hidden_size': 32, 'intermediate_size': 64, 'num_hidden_layers': 1,
+                     'num_attention_heads': 2, 'vocab_size': 100, 'max_position_embeddings': 16},
+        vision_config={'hidden_size': 32, 'intermediate_size': 64, 'num_hidden_layers': 1,
+                       'num_attention_heads': 2, 'image_size': 32, 'patch_size': 8},
         projection_dim=512)
     CLIPModel(config).save_pretrained(tmp_path / 'clip-full')
     embedder = ClipEmbedder(str(tmp_path / 'clip-full'))

@@ -238,7 +238,7 @@ _COMPARE = {ast.Eq: lambda a, b: a == b, ast.NotEq: lambda a, b: a != b,
             ast.Gt: lambda a, b: a > b, ast.GtE: lambda a, b: a >= b,
             ast.In: lambda a, b: a in b, ast.NotIn: lambda a, b: a not in b}
 _NAMES = {'True': True, 'False': False, 'None': None}
-EVAL_SUPPORTED = ("literals, True/False/None, tuples and lists, and/or/not, comparisons "
+EVAL_SUPPORTED = ('literals, True/False/None, tuples and lists, and/or/not, comparisons '
                   "(== != < <= > >= in, not in), + - * / // % and 'a if c else b'")
 MAX_TEXT = 100_000
 
@@ -430,7 +430,7 @@ def load(path):
     path = os.path.abspath(path)
     root = _read_tree(path)
     if root.tag != 'launch':
-        raise LaunchError(f"{root.where()}: the root tag must be <launch> (this is a launch "
+        raise LaunchError(f'{root.where()}: the root tag must be <launch> (this is a launch '
                           'XML file?)')
     _check(root, SUPPORTED['launch'])
     return LaunchFile(path, root)
@@ -605,7 +605,7 @@ class _Evaluator:
         self.declared.append(argument.name)
         if argument.name not in self.configurations:
             if argument.default is None:
-                raise LaunchError(f"{element.where()}: required launch argument "
+                raise LaunchError(f'{element.where()}: required launch argument '
                                   f"'{argument.name}' was not provided (description: "
                                   f"'{argument.description}'); pass {argument.name}:=VALUE")
             self.configurations[argument.name] = self._text(element, 'default')

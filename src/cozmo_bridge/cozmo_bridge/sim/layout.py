@@ -359,8 +359,8 @@ def _read_object(source, raw, path, line, arena, clearance, base_dir):
     nearest = _distance_from_centre(position, size[0], facing)
     if nearest < clearance[0]:
         section.error(key, f'({position[0]:.0f}, {position[1]:.0f}) mm: the object '
-                           f'({size[0]:g} mm wide) comes {nearest:.4g} mm from the robot\'s '
-                           f'start at the arena centre, inside the robot\'s '
+                           f"({size[0]:g} mm wide) comes {nearest:.4g} mm from the robot's "
+                           f"start at the arena centre, inside the robot's "
                            f'{clearance[0]:g} mm footprint ({clearance[1]})')
     marker = section.flag('marker', False)
     section.done()

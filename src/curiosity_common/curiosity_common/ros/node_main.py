@@ -41,7 +41,7 @@ def _one_line(error):
     """Return an rcl error in one line: without rcl's source locations and its stack."""
     text = ' '.join(str(error).split())
     text = re.sub(r',? at /\S+:\d+', '', text)
-    return text.split(' rcl node\'s context')[0].strip(' ,')
+    return text.split(" rcl node's context")[0].strip(' ,')
 
 
 def run_node(name, node_class, args=None, errors=START_UP_ERRORS,

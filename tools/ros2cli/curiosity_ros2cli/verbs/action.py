@@ -15,17 +15,16 @@ import time
 
 from action_msgs.msg import GoalStatus
 from action_msgs.srv import CancelGoal
+from curiosity_ros2cli import graph
+from curiosity_ros2cli import msgutil
+from curiosity_ros2cli.command import add_verbs
+from curiosity_ros2cli.verbs.node import full_name
 import rclpy
 from rclpy.action import ActionClient
 from rclpy.action import get_action_names_and_types
 from rclpy.action.graph import get_action_client_names_and_types_by_node
 from rclpy.action.graph import get_action_server_names_and_types_by_node
 from rclpy.node import NodeNameNonExistentError
-
-from curiosity_ros2cli import graph
-from curiosity_ros2cli import msgutil
-from curiosity_ros2cli.command import add_verbs
-from curiosity_ros2cli.verbs.node import full_name
 
 INTERRUPTED_RC = 128 + signal.SIGINT
 STATUS_NAMES = {getattr(GoalStatus, f'STATUS_{name}'): name for name in (
@@ -45,13 +44,13 @@ def add_command(commands):
     parser.set_defaults(func=_list)
 
     parser = verbs.add_parser('type', help="Print a action's type")
-    parser.add_argument('action_name', help="Name of the ROS action to get type (e.g. "
+    parser.add_argument('action_name', help='Name of the ROS action to get type (e.g. '
                         "'/fibonacci')")
     graph.add_spin_time_argument(parser)
     parser.set_defaults(func=_type)
 
     parser = verbs.add_parser('info', help='Print information about an action')
-    parser.add_argument('action_name', help="Name of the ROS action to get info (e.g. "
+    parser.add_argument('action_name', help='Name of the ROS action to get info (e.g. '
                         "'/fibonacci')")
     parser.add_argument('-t', '--show-types', action='store_true',
                         help='Additionally show the action type')
@@ -62,7 +61,7 @@ def add_command(commands):
 
     parser = verbs.add_parser('send_goal', help='Send an action goal')
     parser.add_argument('action_name', help="Name of the ROS action (e.g. '/fibonacci')")
-    parser.add_argument('action_type', help="Type of the ROS action (e.g. "
+    parser.add_argument('action_type', help='Type of the ROS action (e.g. '
                         "'example_interfaces/action/Fibonacci')")
     parser.add_argument('goal', help="Goal request values in YAML format (e.g. '{order: 10}')")
     parser.add_argument('-f', '--feedback', action='store_true',

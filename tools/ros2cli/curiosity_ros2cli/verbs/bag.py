@@ -11,14 +11,13 @@ import collections
 import datetime
 import os
 
-from rclpy.serialization import deserialize_message
-from service_msgs.msg import ServiceEventInfo
-
 from curiosity_ros2cli import bagfiles
 from curiosity_ros2cli.command import add_verbs
 from curiosity_ros2cli.verbs import bag_play
 from curiosity_ros2cli.verbs import bag_record
 from curiosity_ros2cli.verbs import bag_reindex
+from rclpy.serialization import deserialize_message
+from service_msgs.msg import ServiceEventInfo
 
 INDENT = ' ' * 19  # width of 'Topic information: '
 SERVICE_INDENT = ' ' * 21  # width of 'Service information: '

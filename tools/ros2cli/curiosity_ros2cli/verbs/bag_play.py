@@ -17,18 +17,17 @@ import select
 import sys
 import time
 
+from curiosity_ros2cli import bagfiles
+from curiosity_ros2cli import bagtypes
+from curiosity_ros2cli import graph
+from curiosity_ros2cli import msgutil
+from curiosity_ros2cli.playclock import PlayClock
 import rclpy
 from rclpy.duration import Duration
 from rclpy.qos import QoSDurabilityPolicy
 from rclpy.qos import QoSHistoryPolicy
 from rclpy.qos import QoSProfile
 from rclpy.qos import QoSReliabilityPolicy
-
-from curiosity_ros2cli import bagfiles
-from curiosity_ros2cli import bagtypes
-from curiosity_ros2cli import graph
-from curiosity_ros2cli import msgutil
-from curiosity_ros2cli.playclock import PlayClock
 
 DEFAULT_CLOCK_HZ = 40.0
 DEFAULT_WAIT_FOR_ACKS_S = 10.0

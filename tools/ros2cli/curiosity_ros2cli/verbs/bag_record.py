@@ -8,13 +8,12 @@ import signal
 import sys
 import time
 
-import rclpy
-from rclpy.qos import QoSProfile
-from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
-
 from curiosity_ros2cli import bagtypes
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
+import rclpy
+from rclpy.qos import QoSProfile
+from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
 
 def add_verb(verbs):

@@ -12,6 +12,7 @@ that the files cannot tell are kept; an unreadable one is kept beside as metadat
 import os
 import re
 
+from curiosity_ros2cli import bagfiles
 from mcap.exceptions import EndOfFile
 from mcap.records import Channel
 from mcap.records import Header
@@ -20,8 +21,6 @@ from mcap.records import Metadata
 from mcap.records import Schema
 from mcap.stream_reader import StreamReader
 import yaml
-
-from curiosity_ros2cli import bagfiles
 
 MCAP_MAGIC = b'\x89MCAP0\r\n'
 METADATA_VERSION = 9

@@ -10,7 +10,7 @@ ROS_DOMAIN_ID, say) works in scripts written for a real ROS 2.
 from curiosity_ros2cli.command import add_verbs
 
 NOT_RUNNING = 'The daemon is not running'
-NO_DAEMON = ("This ros2 has no daemon (each command discovers the graph itself), so none "
+NO_DAEMON = ('This ros2 has no daemon (each command discovers the graph itself), so none '
              'was started')
 
 

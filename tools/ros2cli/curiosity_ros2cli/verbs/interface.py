@@ -8,12 +8,11 @@ import sys
 from ament_index_python import get_resource
 from ament_index_python import get_resources
 from ament_index_python import has_resource
+from curiosity_ros2cli import msgutil
+from curiosity_ros2cli.command import add_verbs
 from rosidl_adapter.parser import ACTION_REQUEST_RESPONSE_SEPARATOR
 from rosidl_adapter.parser import parse_message_string
 from rosidl_adapter.parser import SERVICE_REQUEST_RESPONSE_SEPARATOR
-
-from curiosity_ros2cli import msgutil
-from curiosity_ros2cli.command import add_verbs
 
 TITLES = {'msg': 'Messages:', 'srv': 'Services:', 'action': 'Actions:'}
 

@@ -27,10 +27,9 @@ import time
 from ament_index_python.packages import get_package_prefix
 from ament_index_python.packages import get_package_share_directory
 from ament_index_python.packages import PackageNotFoundError
-import yaml
-
 from curiosity_ros2cli import launch_xml
 from curiosity_ros2cli.verbs.pkg import executable_paths
+import yaml
 
 # After a process exited, how long its pipes may stay open (a child it left behind holds them)
 # before its output is given up.
@@ -358,13 +357,13 @@ class Launcher:
             if child.proc.poll() is not None:
                 continue
             if child.signalled == signal.SIGINT:
-                self.info(child.name, f"process[{child.name}] failed to terminate "
+                self.info(child.name, f'process[{child.name}] failed to terminate '
                           f"'{child.spec.sigterm_timeout}' seconds after receiving 'SIGINT', "
                           "escalating to 'SIGTERM'", 'ERROR')
                 self._signal(child, signal.SIGTERM)
                 child.escalate_at = now + child.spec.sigkill_timeout
             elif child.signalled == signal.SIGTERM:
-                self.info(child.name, f"process[{child.name}] failed to terminate "
+                self.info(child.name, f'process[{child.name}] failed to terminate '
                           f"'{child.spec.sigkill_timeout}' seconds after receiving 'SIGTERM', "
                           "escalating to 'SIGKILL'", 'ERROR')
                 self._signal(child, signal.SIGKILL)

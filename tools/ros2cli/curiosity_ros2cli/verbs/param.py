@@ -5,6 +5,9 @@ import re
 import sys
 import time
 
+from curiosity_ros2cli import graph
+from curiosity_ros2cli.command import add_verbs
+from curiosity_ros2cli.verbs.node import full_name
 from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType
 from rcl_interfaces.msg import ParameterValue
@@ -13,10 +16,6 @@ from rclpy.parameter import parameter_dict_from_yaml_file
 from rclpy.parameter import parameter_value_to_python
 from rclpy.parameter_client import AsyncParameterClient
 import yaml
-
-from curiosity_ros2cli import graph
-from curiosity_ros2cli.command import add_verbs
-from curiosity_ros2cli.verbs.node import full_name
 
 SERVICE_WAIT_S = 5.0
 RESPONSE_TIMEOUT_S = 5.0

@@ -10,11 +10,10 @@ Output as Jazzy's ros2service prints it: the request and the response as Python 
 
 import time
 
-from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
-
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
 from curiosity_ros2cli.command import add_verbs
+from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
 
 def add_command(commands):
@@ -31,14 +30,14 @@ def add_command(commands):
     graph.add_spin_time_argument(parser)
     parser.set_defaults(func=_list)
 
-    parser = verbs.add_parser('type', help='Output a service\'s type')
-    parser.add_argument('service_name', help="Name of the ROS service to get type (e.g. "
+    parser = verbs.add_parser('type', help="Output a service's type")
+    parser.add_argument('service_name', help='Name of the ROS service to get type (e.g. '
                         "'/add_two_ints')")
     graph.add_spin_time_argument(parser)
     parser.set_defaults(func=_type)
 
     parser = verbs.add_parser('find', help='Output a list of available services of a given type')
-    parser.add_argument('service_type', help="Name of the ROS service type to filter for (e.g. "
+    parser.add_argument('service_type', help='Name of the ROS service type to filter for (e.g. '
                         "'std_srvs/srv/Trigger')")
     parser.add_argument('-c', '--count-services', action='store_true',
                         help='Only display the number of services discovered')
@@ -48,9 +47,9 @@ def add_command(commands):
     parser.set_defaults(func=_find)
 
     parser = verbs.add_parser('call', help='Call a service')
-    parser.add_argument('service_name', help="Name of the ROS service to call to (e.g. "
+    parser.add_argument('service_name', help='Name of the ROS service to call to (e.g. '
                         "'/add_two_ints')")
-    parser.add_argument('service_type', help="Type of the ROS service (e.g. "
+    parser.add_argument('service_type', help='Type of the ROS service (e.g. '
                         "'std_srvs/srv/Empty')")
     parser.add_argument('values', nargs='?', default='{}',
                         help='Values to fill the service request with in YAML format (e.g. '

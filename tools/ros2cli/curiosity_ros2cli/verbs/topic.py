@@ -34,7 +34,7 @@ def add_command(commands):
     graph.add_spin_time_argument(parser)
     parser.set_defaults(func=_info)
 
-    parser = verbs.add_parser('type', help='Print a topic\'s type')
+    parser = verbs.add_parser('type', help="Print a topic's type")
     parser.add_argument('topic_name', help="Name of the ROS topic to get type (e.g. '/chatter')")
     graph.add_spin_time_argument(parser)
     parser.set_defaults(func=_type)

@@ -6,14 +6,13 @@ import array
 import sys
 import time
 
+from curiosity_ros2cli import graph
+from curiosity_ros2cli import msgutil
 import numpy
 import rclpy
 from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.event_handler import UnsupportedEventTypeError
 import yaml
-
-from curiosity_ros2cli import graph
-from curiosity_ros2cli import msgutil
 
 DEFAULT_TRUNCATE_LENGTH = 128
 
@@ -162,8 +161,8 @@ class _Printer:
         if self.filter_fn is not None and not self.filter_fn(value):
             return
         self.count += 1
-        opts = dict(truncate_length=self.truncate, no_arr=self.args.no_arr,
-                    no_str=self.args.no_str)
+        opts = {'truncate_length': self.truncate, 'no_arr': self.args.no_arr,
+                'no_str': self.args.no_str}
         if not hasattr(value, 'get_fields_and_field_types'):
             # The raw bytes, or a field that is not a message.
             if info is not None:

@@ -6,11 +6,10 @@ import math
 import sys
 import time
 
-import rclpy
-from rclpy.qos import qos_profile_sensor_data
-
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
+import rclpy
+from rclpy.qos import qos_profile_sensor_data
 
 DEFAULT_WINDOW_SIZE = 10000
 

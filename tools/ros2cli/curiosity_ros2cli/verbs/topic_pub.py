@@ -3,11 +3,10 @@
 
 import time
 
-import rclpy
-import yaml
-
 from curiosity_ros2cli import graph
 from curiosity_ros2cli import msgutil
+import rclpy
+import yaml
 
 
 def add_verb(verbs):
