@@ -1,12 +1,20 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """Shared fixtures of the cross-package tests: a DDS environment of their own on this host."""
 
+import importlib.util
 import os
 import pathlib
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+# On a ROS 2 install (bootstrap's system mode) the install's ros2 runs and the venv has no shim
+# (tools/ros2cli): its own tests have nothing to test there.
+if importlib.util.find_spec('curiosity_ros2cli') is None:
+    collect_ignore = ['test_launch.py', 'test_ros2bag_play.py', 'test_ros2bag_reindex.py',
+                      'test_ros2cli.py', 'test_ros2cli_action.py', 'test_ros2cli_more.py',
+                      'test_ros2cli_service.py']
 
 
 def _domain_id():
