@@ -50,7 +50,9 @@ CHECKS = {
     'ros2 run curiosity_bag recorder': BY_HAND,
     'ros2 run grounding wac': BY_HAND,
     'ros2 run curiosity curiosity --ros-args --params-file $(ros2 pkg prefix curiosity)/share/'
-    'curiosity/config/experiment2.yaml -p seed:=7': BY_HAND,
+    'curiosity/config/experiment2.yaml -p seed:=7 -p wait_for_turn_subscribers:=2': BY_HAND,
+    'ros2 run curiosity curiosity --ros-args --params-file $(ros2 pkg prefix curiosity)/share/'
+    'curiosity/config/experiment2.yaml -p seed:=7': BY_HAND + ' (with wait_for_turn_subscribers)',
     'ros2 node list': BY_HAND,
     'ros2 topic echo /curiosity/run_info --once': BY_HAND,
     'ros2 topic echo /curiosity/turn --no-arr': BY_HAND,
@@ -281,9 +283,14 @@ def test_the_readme_graph_by_hand_as_written(ros_env, tmp_path):
         _wait(lambda: 'turn 1/300' in logs['curiosity'].read_text(), 120, 'the first turn')
 
         # While it runs: the graph, the run's identity, its turns.
-        node_list = shell.run(live[0])
-        assert {'/bridge', '/perception', '/recorder', '/wac', '/curiosity'} <= set(
-            node_list.stdout.split()), node_list.stdout
+        # A graph query waits briefly for discovery: on a busy machine, ask again.
+        wanted = {'/bridge', '/perception', '/recorder', '/wac', '/curiosity'}
+        deadline = time.monotonic() + 30
+        while True:
+            node_list = shell.run(live[0])
+            if wanted <= set(node_list.stdout.split()) or time.monotonic() > deadline:
+                break
+        assert wanted <= set(node_list.stdout.split()), node_list.stdout
         run_info = shell.run(live[1], timeout=60)
         assert run_info.returncode == 0 and 'preset: experiment2' in run_info.stdout
         assert re.search(r'^seed: 7$', run_info.stdout, re.M), run_info.stdout

@@ -103,7 +103,10 @@ def test_the_graph_by_hand_ends_by_itself_and_its_bag_evaluates_as_the_live_wac(
             'config' / 'experiment2.yaml'
         _, cur_log = graph.node('curiosity', 'curiosity', 'curiosity', '--params-file',
                                 str(params), '-p', 'seed:=7', '-p', f'turns:={TURNS}',
-                                '-p', 'max_points_per_region:=8', '-p', 'progress_window:=5')
+                                '-p', 'max_points_per_region:=8', '-p', 'progress_window:=5',
+                                # The two recorders and wac listen before the first turn (on
+                                # a busy machine a volatile subscription was seen to match late).
+                                '-p', 'wait_for_turn_subscribers:=3')
         # It ends by itself: exit 0, every turn logged, its subscribers served first.
         assert graph.exit_code('curiosity', 120) == 0, cur_log.read_text()
         text = cur_log.read_text()
