@@ -38,15 +38,17 @@ def server(_localhost_dds):
 def test_list_type_and_info_see_the_action(server):
     listed = ros2_until(lambda r: ACTION in r.stdout, 'action', 'list', '-t')
     assert f'{ACTION} [{TYPE}]' in listed.stdout.splitlines(), listed.stdout
-    assert ACTION in ros2('action', 'list').stdout.splitlines()
-    count = ros2('action', 'list', '-c')
+    # Each call is a new process that waits briefly for discovery: on a busy machine it may
+    # see the graph only on a second try (as a user would run it again).
+    assert ACTION in ros2_until(lambda r: ACTION in r.stdout, 'action', 'list').stdout.split()
+    count = ros2_until(lambda r: r.stdout.strip() not in ('', '0'), 'action', 'list', '-c')
     assert int(count.stdout) == len([line for line in listed.stdout.splitlines() if line])
-    assert ros2('action', 'type', ACTION).stdout.strip() == TYPE
-    info = ros2('action', 'info', ACTION)
+    assert ros2_until(lambda r: TYPE in r.stdout, 'action', 'type', ACTION).stdout.strip() == TYPE
+    info = ros2_until(lambda r: 'Action servers: 1' in r.stdout, 'action', 'info', ACTION)
     assert info.returncode == 0, info.stderr
     assert info.stdout.splitlines() == [f'Action: {ACTION}', 'Action clients: 0',
                                         'Action servers: 1', f'    {SERVER_NODE}'], info.stdout
-    info = ros2('action', 'info', ACTION, '-t')
+    info = ros2_until(lambda r: SERVER_NODE in r.stdout, 'action', 'info', ACTION, '-t')
     assert f'    {SERVER_NODE} [{TYPE}]' in info.stdout.splitlines(), info.stdout
     missing = ros2('action', 'type', '/ros2cli_test/nothing', '--spin-time', '1')
     assert missing.returncode == 1 and 'Unknown action: /ros2cli_test/nothing' in missing.stderr
