@@ -24,5 +24,8 @@ EVALUATION_TOPIC = '/grounding/evaluation'
 CLASSIFY_SERVICE = '/grounding/classify'
 LABEL_CATEGORY_SERVICE = '/grounding/label_category'
 EVALUATE_SERVICE = '/grounding/evaluate'
+CATEGORIES_SERVICE = '/grounding/categories'
+# The live view's (curiosity_viz annotator): each turn's frame, annotated.
+ANNOTATED_IMAGE_TOPIC = '/curiosity/annotated_image'
 
 CAMERA_FRAME_ID = 'cozmo_camera'

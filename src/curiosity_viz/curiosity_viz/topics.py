@@ -1,9 +1,7 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """The topics of the live view, besides the graph's own (curiosity_common.topics)."""
 
-from curiosity_common.topics import POSE_TOPIC, TURN_TOPIC
-
-ANNOTATED_IMAGE_TOPIC = '/curiosity/annotated_image'
+from curiosity_common.topics import ANNOTATED_IMAGE_TOPIC, POSE_TOPIC, TURN_TOPIC
 
 # What the foxglove node serves unless told otherwise.
 DEFAULT_LIVE_TOPICS = (ANNOTATED_IMAGE_TOPIC, TURN_TOPIC, POSE_TOPIC)

@@ -18,7 +18,6 @@ import sys
 
 import yaml
 
-CATEGORIES_SERVICE = '/grounding/categories'
 SERVICE_TIMEOUT_S = 10.0
 ANSWER_TIMEOUT_S = 120.0
 
@@ -203,6 +202,7 @@ def categories_main(argv=None):
 
     def body():
         if not args.bag:
+            from curiosity_common.topics import CATEGORIES_SERVICE
             return _call(CATEGORIES_SERVICE, args.timeout)
         from .categories import category_rows, render_categories
         grounder, loaded, _ = offline_grounder(args.bag)

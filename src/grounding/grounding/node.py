@@ -39,9 +39,10 @@ from curiosity_bag.errors import BagError
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.ros.qos import LATCHED_QOS, TURN_QOS
-from curiosity_common.topics import (CLASSIFY_SERVICE, EVALUATE_SERVICE, EVALUATION_TOPIC,
-                                     GROUND_TRUTH_TOPIC, LABEL_CATEGORY_SERVICE, LEXICON_TOPIC,
-                                     TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC)
+from curiosity_common.topics import (CATEGORIES_SERVICE, CLASSIFY_SERVICE, EVALUATE_SERVICE,
+                                     EVALUATION_TOPIC, GROUND_TRUTH_TOPIC,
+                                     LABEL_CATEGORY_SERVICE, LEXICON_TOPIC, TREE_TOPIC,
+                                     TREE_UPDATE_TOPIC, TURN_TOPIC)
 from curiosity_common.tree_updates import TreeState, TreeUpdateError
 from curiosity_msgs.msg import GroundTruth, InterestTree, InterestTreeUpdate, Turn
 from curiosity_msgs.srv import Classify, LabelCategory
@@ -55,7 +56,6 @@ from std_srvs.srv import Trigger
 from .bag_input import load_bag
 from .categories import category_rows, render_categories
 from .category_tree import CategoryTreeError
-from .cli import CATEGORIES_SERVICE
 from .grounder import Grounder, GroundingParameters
 from .lexicon import Lexicon, LexiconError
 from .options import CHOICES, RANGES
