@@ -80,7 +80,7 @@ def simulate(turns, dim, seed=0):
         goal = motor(rotation_deg=float(proposal.goal[0]), distance_mm=float(proposal.goal[1]))
         turn = T['curiosity_msgs/msg/Turn'](
             header=_header(ns, ''), index=proposal.turn_index, seed=seed, goal=goal,
-            goal_was_random=proposal.was_random, executed=goal, capture_pose=pose,
+            goal_was_random=proposal.was_random, executed=goal, capture_pose=pose, final_pose=pose,
             frame_index=proposal.turn_index, predicted_vector=outcome.prediction,
             observed_vector=observed, object_present=seen is not None, encoder_name='toy',
             competence=outcome.competence, region_id=proposal.region_id,

@@ -17,6 +17,7 @@ from action_msgs.msg import GoalStatus
 from builtin_interfaces.msg import Duration
 from curiosity_msgs.action import ExecuteMotion, Recentre
 from curiosity_msgs.msg import GroundTruth, MotorCommand, RobotPose
+from curiosity_msgs.srv import SetPose
 import pytest
 import rclpy
 from rclpy.action import ActionClient
@@ -39,6 +40,7 @@ class Client:
         self.executor.add_node(self.node)
         self.motion = ActionClient(self.node, ExecuteMotion, '/cozmo/execute_motion')
         self.recentre = ActionClient(self.node, Recentre, '/cozmo/recentre')
+        self.set_pose = self.node.create_client(SetPose, '/cozmo/set_pose')
         self.truths, self.images, self.poses = [], [], []
         self.node.create_subscription(GroundTruth, '/cozmo/ground_truth', self.truths.append, 50)
         self.node.create_subscription(Image, '/cozmo/camera/image_raw', self.images.append,
@@ -57,10 +59,10 @@ class Client:
         return condition()
 
     def send(self, rotation_deg, distance_mm, return_to_centre=True, allowance_s=0.0,
-             feedback=None):
+             feedback=None, turn_index=-1):
         goal = ExecuteMotion.Goal(
             command=MotorCommand(rotation_deg=rotation_deg, distance_mm=distance_mm),
-            return_to_centre=return_to_centre,
+            return_to_centre=return_to_centre, turn_index=turn_index,
             time_allowance=Duration(sec=math.floor(allowance_s),
                                     nanosec=int((allowance_s % 1) * 1e9)))
         return self.wait(self.motion.send_goal_async(goal, feedback_callback=feedback),
@@ -222,6 +224,31 @@ def test_recentre_clears_the_drift(bridge):
     assert response.status == GoalStatus.STATUS_SUCCEEDED
     after = response.result.pose_after
     assert (after.x_mm, after.y_mm, after.heading_deg) == (0.0, 0.0, 0.0)
+
+
+def test_a_turns_frame_has_its_turn_index_and_the_robot_can_be_put_back(bridge):
+    assert bridge.set_pose.wait_for_service(timeout_sec=UP_TIMEOUT_S)
+    start = RobotPose(x_mm=3.5, y_mm=-2.25, heading_deg=17.0)
+    placed = bridge.wait(bridge.set_pose.call_async(SetPose.Request(pose=start)))
+    assert placed.success, placed.message
+    results = []
+    for _ in range(2):          # the same turn twice from the same pose: the same motion
+        handle = bridge.send(25.0, 10.0, turn_index=41)
+        results.append(bridge.wait(handle.get_result_async(), what='result').result)
+        bridge.wait(bridge.set_pose.call_async(SetPose.Request(pose=start)))
+    assert [r.frame_index for r in results] == [41, 41]
+    assert results[0].executed == results[1].executed
+    assert results[0].final_pose == results[1].final_pose
+    assert bytes(results[0].frame.data) == bytes(results[1].frame.data)
+    # A goal without a turn index is counted apart from the turns.
+    handle = bridge.send(5.0, 0.0)
+    assert bridge.wait(handle.get_result_async()).result.frame_index >= 1 << 32
+    handle = bridge.send(5.0, 0.0, turn_index=-5)
+    assert not handle.accepted
+    _wait_for_log(bridge, r'motion goal rejected: turn_index -5 is neither a turn index')
+    outside = bridge.wait(bridge.set_pose.call_async(SetPose.Request(
+        pose=RobotPose(x_mm=5000.0))))
+    assert not outside.success and 'outside the arena floor' in outside.message
 
 
 def test_camera_stream_and_pose_topics(bridge):

@@ -4,9 +4,9 @@ What a run's bag says about its turns, in a form two runs can be compared by: a 
 
     python test/turn_digest.py bags/<run> > digest.json
 
-Per turn: the goal and whether it was random, the executed motion and capture pose, the frame
-index, the competence, learning progress, region and category, the leaf count, the status, and
-the length, sum and norm of the predicted and observed vectors; per tree (the first snapshot,
+Per turn: the goal and whether it was random, the executed motion, capture and final pose, the
+frame index, the competence, learning progress, region and category, the leaf count, the status,
+and the length, sum and norm of the predicted and observed vectors; per tree (the first snapshot,
 then the tree after every turn), a SHA-256 of its regions (ids, bounds, splits, point indices).
 A bag of format 2 has a snapshot after every turn; a newer one has snapshots now and then and an
 InterestTreeUpdate after every turn, which this file applies itself (its own few lines, not the
@@ -39,7 +39,10 @@ def _summary(values):
 
 
 def _turn(t):
-    return {'index': int(t.index), 'seed': int(t.seed),
+    final = getattr(t, 'final_pose', None)     # messages version 4 on
+    extra = {} if final is None else {
+        'final_pose': [final.x_mm, final.y_mm, final.heading_deg]}
+    return {**extra, 'index': int(t.index), 'seed': int(t.seed),
             'goal': [t.goal.rotation_deg, t.goal.distance_mm],
             'goal_was_random': bool(t.goal_was_random),
             'executed': [t.executed.rotation_deg, t.executed.distance_mm],

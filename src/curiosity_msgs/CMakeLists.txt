@@ -22,6 +22,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/Perceive.srv"
   "srv/LabelCategory.srv"
   "srv/Classify.srv"
+  "srv/SetPose.srv"
   "action/ExecuteMotion.action"
   "action/Recentre.action"
   DEPENDENCIES builtin_interfaces std_msgs sensor_msgs

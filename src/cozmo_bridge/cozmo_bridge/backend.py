@@ -4,7 +4,8 @@ What a robot back-end offers the bridge: the simulated arena and the Anki SDK bo
 
 A back-end moves the robot (turn, drive: each may report progress and stops early when asked),
 captures a frame, reports its pose and recentres. Methods are called from one motion at a time;
-``stream_frame`` may be called from another thread between motions.
+``stream_frame`` may be called from another thread between motions. ``begin_motion`` names the
+motion that follows (its turn index), so that a simulator can draw its randomness from it.
 """
 
 from dataclasses import dataclass
@@ -38,6 +39,14 @@ class Backend:
     def pose(self):
         """Return the current Pose."""
         raise NotImplementedError
+
+    def begin_motion(self, key):
+        """Say which motion comes next (key: a tuple of ints); a robot ignores it."""
+
+    def place(self, pose):
+        """Put the robot at pose; a robot that cannot be placed raises BackendError."""
+        raise BackendError(f'the {self.name} back-end cannot place the robot (only the '
+                           'simulator can); recentre it instead')
 
     def check_drive(self, distance_mm):
         """Return why driving distance_mm from here is impossible, or None."""

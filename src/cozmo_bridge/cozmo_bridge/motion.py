@@ -63,16 +63,26 @@ class MotionOutcome:
 
 
 class RecentreSchedule:
-    """Recentre after every n-th completed turn (the paper: every 5th); n = 0 never."""
+    """
+    Recentre after every n-th turn (the paper: every 5th); n = 0 never.
+
+    A turn of a run (its index known) recentres after indices n-1, 2n-1, ... when it completed,
+    whatever came before it, so a turn made again after a crash recentres as it did the first
+    time; goals without an index count the completed ones since the last recentre.
+    """
 
     def __init__(self, every_n_turns):
         self.every_n_turns = int(every_n_turns)
         self.turns_since = 0
 
-    def turn_done(self):
+    def turn_done(self, turn_index=None):
         """Count a completed turn; return True when a recentre is due now."""
         self.turns_since += 1
-        return self.every_n_turns > 0 and self.turns_since >= self.every_n_turns
+        if self.every_n_turns <= 0:
+            return False
+        if turn_index is not None:
+            return (turn_index + 1) % self.every_n_turns == 0
+        return self.turns_since >= self.every_n_turns
 
     def reset(self):
         """Start counting again: a recentre happened."""
@@ -87,14 +97,15 @@ class _Stop(Exception):
 
 def execute_motion(backend, rotation_deg, distance_mm, return_to_centre=True, *,
                    bounds=MotorBounds(), feedback=None, cancelled=None, time_allowance_s=0.0,
-                   schedule=None, clock=time.monotonic):
+                   schedule=None, turn_index=None, key=None, clock=time.monotonic):
     """
     Run one motion on backend and return a MotionOutcome (never raises for robot failures).
 
     feedback(phase, rotated_deg, driven_mm, phase_fraction) is called at each phase's start and
     end and as the back-end reports progress; cancelled() is polled between and within phases;
     time_allowance_s > 0 bounds the turn, drive and capture. A scheduled recentre (schedule) runs
-    after the return, within PHASE_RETURNING.
+    after the return, within PHASE_RETURNING. key (default (0, turn_index), or (1, 0) without
+    one) names the motion to the back-end's randomness (Backend.begin_motion).
     """
     start = clock()
     deadline = start + time_allowance_s if time_allowance_s > 0 else math.inf
@@ -122,8 +133,11 @@ def execute_motion(backend, rotation_deg, distance_mm, return_to_centre=True, *,
     reason = bounds.check(rotation_deg, distance_mm)
     if reason is not None:
         return outcome(ERROR_OUT_OF_BOUNDS, reason)
+    if key is None:
+        key = (1, 0) if turn_index is None else (0, turn_index)
     capture = None
     try:
+        backend.begin_motion(key)
         try:
             check_stop()
             report(PHASE_TURNING, 0.0)
@@ -158,7 +172,7 @@ def execute_motion(backend, rotation_deg, distance_mm, return_to_centre=True, *,
         recentred = False
         if return_to_centre:
             _return(backend, state, rotation_deg, report)
-            if schedule is not None and schedule.turn_done():
+            if schedule is not None and schedule.turn_done(turn_index):
                 backend.recentre(use_cube=True)
                 schedule.reset()
                 recentred = True

@@ -6,8 +6,8 @@ Publishes the camera on /cozmo/camera/image_raw (sensor_msgs/Image rgb8, reliabl
 the robot moves), the pose on /cozmo/pose, the arena once (latched: the layout file, its
 content and, in the simulator, its chance level) on /cozmo/arena and, in the simulator, each
 frame's ground truth on /cozmo/ground_truth. Serves /cozmo/execute_motion (rotate, drive,
-capture, return) and /cozmo/recentre. The motion itself is cozmo_bridge.motion; this file only
-adapts it to ROS.
+capture, return), /cozmo/recentre and, for the simulator, /cozmo/set_pose. The motion itself is
+cozmo_bridge.motion; this file only adapts it to ROS.
 """
 
 import math
@@ -22,9 +22,10 @@ from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.ros.qos import ARENA_QOS
 from curiosity_common.topics import (ARENA_TOPIC, CAMERA_FRAME_ID, CAMERA_TOPIC,
                                      EXECUTE_MOTION_ACTION, GROUND_TRUTH_TOPIC, POSE_TOPIC,
-                                     RECENTRE_ACTION)
+                                     RECENTRE_ACTION, SET_POSE_SERVICE)
 from curiosity_msgs.action import ExecuteMotion, Recentre
 from curiosity_msgs.msg import Arena, GroundTruth, MotorCommand, RobotPose
+from curiosity_msgs.srv import SetPose
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -40,7 +41,11 @@ from .backend import BackendError, CubeNotFoundError
 from .sim.chance import chance_level
 from .sim.layout import default_layout_path, read_layout
 
-STREAM_INDEX_BASE = 1 << 40         # first frame_index of live stream frames
+# frame_index: a turn's capture has its turn index (below 2^32, Turn.index is uint32), a capture
+# of a goal without one counts from UNINDEXED_INDEX_BASE, live stream frames from
+# STREAM_INDEX_BASE: the three never collide.
+UNINDEXED_INDEX_BASE = 1 << 32
+STREAM_INDEX_BASE = 1 << 40
 
 BACKENDS = ('sim', 'cozmo')
 # Images: the publisher is reliable, subscribers pick (perception uses sensor-data QoS).
@@ -107,11 +112,10 @@ class BridgeNode(Node):
         self._busy_lock = threading.Lock()
         # Set on Ctrl-C: a running motion stops at its next step instead of outliving the node.
         self.stopping = threading.Event()
-        # Frames are numbered per kind: a captured frame's index is its capture count, the same
-        # in every run with the same seed; live stream frames, whose number depends on timing,
-        # count from STREAM_INDEX_BASE so that the two never collide.
-        self._frame_counts = {'capture': 0, 'stream': 0}
-        self._frame_lock = threading.Lock()
+        # Goals without a turn index and live stream frames (whose number depends on timing)
+        # are counted; a turn's frame is numbered by its turn index.
+        self._counts = {'unindexed': 0, 'stream': 0}
+        self._count_lock = threading.Lock()
 
         self._image_pub = self.create_publisher(Image, CAMERA_TOPIC, IMAGE_QOS)
         self._pose_pub = self.create_publisher(RobotPose, POSE_TOPIC, 10)
@@ -137,6 +141,8 @@ class BridgeNode(Node):
             self, Recentre, RECENTRE_ACTION, self._execute_recentre,
             goal_callback=self._on_recentre_goal, cancel_callback=self._on_cancel,
             callback_group=actions, result_timeout=keep)
+        self._set_pose_service = self.create_service(SetPose, SET_POSE_SERVICE, self._set_pose,
+                                                     callback_group=actions)
         self._stream_group = MutuallyExclusiveCallbackGroup()
         self._camera_timer = None
         self._set_camera_rate(self.get_parameter('camera_rate_hz').value)
@@ -152,7 +158,8 @@ class BridgeNode(Node):
             f"bridge up, back-end '{backend_name}'; layout {layout_file} "
             f'({len(self._layout.objects)} objects{chance}); camera on /cozmo/camera/image_raw '
             f"at {self.get_parameter('camera_rate_hz').value:g} Hz; publishing /cozmo/pose, "
-            f'{ARENA_TOPIC}; actions /cozmo/execute_motion and /cozmo/recentre')
+            f'{ARENA_TOPIC}; actions /cozmo/execute_motion and /cozmo/recentre; service '
+            f'{SET_POSE_SERVICE}')
         self._publish_pose()
 
     # -- parameters ---------------------------------------------------------------------------
@@ -286,11 +293,14 @@ class BridgeNode(Node):
         except BackendError as error:
             self.get_logger().warning(f'pose unavailable: {error}', throttle_duration_sec=5.0)
 
-    def _publish_frame(self, capture, kind='capture'):
+    def _count(self, kind):
+        with self._count_lock:
+            count = self._counts[kind]
+            self._counts[kind] += 1
+            return count
+
+    def _publish_frame(self, capture, index):
         """Publish a frame on the camera topic (and its ground truth); return (Image, index)."""
-        with self._frame_lock:
-            index = self._frame_counts[kind] + (STREAM_INDEX_BASE if kind == 'stream' else 0)
-            self._frame_counts[kind] += 1
         image = image_msg(capture.rgb, self.get_clock().now().to_msg())
         self._image_pub.publish(image)
         if self._truth_pub is not None and capture.in_view is not None:
@@ -306,7 +316,7 @@ class BridgeNode(Node):
             self.get_logger().warning(f'camera: {error}', throttle_duration_sec=5.0)
             return
         if capture is not None and not self._busy:
-            self._publish_frame(capture, kind='stream')
+            self._publish_frame(capture, STREAM_INDEX_BASE + self._count('stream'))
 
     # -- actions ------------------------------------------------------------------------------
 
@@ -352,10 +362,18 @@ class BridgeNode(Node):
                     f'(0 = the default of {default:g} s)')
         return None
 
+    @staticmethod
+    def _turn_index_problem(turn_index):
+        if turn_index < -1 or turn_index >= UNINDEXED_INDEX_BASE:
+            return (f'turn_index {turn_index} is neither a turn index (0 to '
+                    f'{UNINDEXED_INDEX_BASE - 1}) nor -1 (none)')
+        return None
+
     def _on_motion_goal(self, goal):
         command = goal.command
         reason = (self._bounds.check(command.rotation_deg, command.distance_mm)
-                  or self._allowance_problem(goal.time_allowance))
+                  or self._allowance_problem(goal.time_allowance)
+                  or self._turn_index_problem(goal.turn_index))
         if reason is not None:
             self.get_logger().warning(f'motion goal rejected: {reason}')
             return GoalResponse.REJECT
@@ -392,6 +410,12 @@ class BridgeNode(Node):
     def _run_motion(self, goal_handle):
         goal = goal_handle.request
         phase_msg = ExecuteMotion.Feedback()
+        if goal.turn_index >= 0:
+            turn_index, key = goal.turn_index, (0, goal.turn_index)
+            frame_index = goal.turn_index
+        else:
+            count = self._count('unindexed')
+            turn_index, key, frame_index = None, (1, count), UNINDEXED_INDEX_BASE + count
 
         def feedback(phase, rotated, driven, fraction):
             phase_msg.phase, phase_msg.rotated_deg = phase, float(rotated)
@@ -402,7 +426,8 @@ class BridgeNode(Node):
             self._backend, goal.command.rotation_deg, goal.command.distance_mm,
             goal.return_to_centre, bounds=self._bounds, feedback=feedback,
             cancelled=lambda: goal_handle.is_cancel_requested or self.stopping.is_set(),
-            time_allowance_s=self._allowance(goal.time_allowance), schedule=self._schedule)
+            time_allowance_s=self._allowance(goal.time_allowance), schedule=self._schedule,
+            turn_index=turn_index, key=key)
         result = ExecuteMotion.Result(
             error_code=outcome.error_code, error_msg=outcome.error_msg,
             capture_pose=pose_msg(outcome.capture_pose), final_pose=pose_msg(outcome.final_pose),
@@ -411,7 +436,7 @@ class BridgeNode(Node):
             total_elapsed_time=_duration(outcome.elapsed_s))
         if outcome.capture is not None and not self.stopping.is_set():
             # The index pairs the frame (and the turn made of it) with its GroundTruth.
-            result.frame, result.frame_index = self._publish_frame(outcome.capture)
+            result.frame, result.frame_index = self._publish_frame(outcome.capture, frame_index)
         if self.stopping.is_set():
             goal_handle.abort()
             return result
@@ -426,6 +451,28 @@ class BridgeNode(Node):
             self.get_logger().warning(f'motion aborted: {outcome.error_msg}')
             goal_handle.abort()
         return result
+
+    def _set_pose(self, request, response):
+        """Put the simulated robot at the requested pose (refused while a goal runs)."""
+        pose = request.pose
+        where = f'({pose.x_mm:g} mm, {pose.y_mm:g} mm, {pose.heading_deg:g} deg)'
+        if not self._claim('set_pose'):
+            response.success, response.message = False, 'the robot is busy with a goal'
+            return response
+        try:
+            placed = self._backend.place(pose)
+        except BackendError as error:
+            response.success, response.message = False, str(error)
+            self.get_logger().warning(f'set_pose {where} refused: {error}')
+        else:
+            response.success = True
+            response.message = (f'robot placed at ({placed.x_mm:g} mm, {placed.y_mm:g} mm, '
+                                f'{placed.heading_deg:g} deg)')
+            self.get_logger().info(response.message)
+        finally:
+            self._release()
+            self._publish_pose()
+        return response
 
     def _execute_recentre(self, goal_handle):
         start = time.monotonic()

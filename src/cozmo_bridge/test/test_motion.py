@@ -3,6 +3,7 @@
 
 import dataclasses
 import threading
+from types import SimpleNamespace
 
 from cozmo_bridge import motion
 from cozmo_bridge.backend import BackendError
@@ -155,3 +156,51 @@ def test_robot_failure_is_a_result_not_an_exception():
     outcome, _ = _run(Broken(PAPER), 10.0, 10.0)
     assert outcome.error_code == motion.ERROR_ROBOT
     assert outcome.error_msg == 'sim back-end: connection lost'
+
+
+def _turn(backend, index, rotation=40.0, distance=30.0, schedule=None):
+    outcome, _ = _run(backend, rotation, distance, turn_index=index, schedule=schedule)
+    return outcome
+
+
+def test_a_turns_randomness_comes_from_its_index_not_from_the_motions_before_it():
+    # Turn 7 after turns 0-6, and turn 7 alone from the pose turn 6 left: the same errors,
+    # the same frame. A lost or repeated turn before it changes neither (resume after a crash).
+    backend = SimBackend(PAPER, seed=9)
+    for index in range(7):
+        _turn(backend, index)
+    start = backend.pose()
+    first = _turn(backend, 7)
+    again = SimBackend(PAPER, seed=9)
+    _turn(again, 3, rotation=-100.0)             # some other history
+    again.place(start)
+    second = _turn(again, 7)
+    assert (first.rotated_deg, first.driven_mm) == (second.rotated_deg, second.driven_mm)
+    assert first.final_pose == second.final_pose and first.capture_pose == second.capture_pose
+    assert np.array_equal(first.capture.rgb, second.capture.rgb)
+    assert first.capture.index == 7
+    # Another index, or another seed, draws other errors.
+    assert _turn(SimBackend(PAPER, seed=9), 8).rotated_deg != \
+        _turn(SimBackend(PAPER, seed=9), 7).rotated_deg
+    assert _turn(SimBackend(PAPER, seed=10), 7).rotated_deg != \
+        _turn(SimBackend(PAPER, seed=9), 7).rotated_deg
+
+
+def test_turns_of_a_run_recentre_after_every_nth_index():
+    backend, schedule = SimBackend(PAPER, seed=5), motion.RecentreSchedule(5)
+    recentred = [_turn(backend, index, schedule=schedule).recentred for index in (3, 4, 5, 9)]
+    assert recentred == [False, True, False, True]
+    # A turn made again (after a crash) recentres as it did the first time.
+    assert _turn(backend, 4, schedule=schedule).recentred
+
+
+def test_the_simulator_can_be_placed_on_its_floor_only():
+    backend = SimBackend(PAPER, seed=1)
+    placed = backend.place(SimpleNamespace(x_mm=12.5, y_mm=-3.0, heading_deg=190.0))
+    assert (placed.x_mm, placed.y_mm, placed.heading_deg) == (12.5, -3.0, -170.0)
+    assert backend.pose() == placed
+    with pytest.raises(BackendError, match='outside the arena floor'):
+        backend.place(SimpleNamespace(x_mm=1e6, y_mm=0.0, heading_deg=0.0))
+    with pytest.raises(BackendError, match='not finite'):
+        backend.place(SimpleNamespace(x_mm=float('nan'), y_mm=0.0, heading_deg=0.0))
+    assert backend.pose() == placed

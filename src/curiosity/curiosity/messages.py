@@ -38,6 +38,8 @@ def turn_message(record, stamp):
         turn.predicted_vector = record.predicted_vector
     if record.observed_vector is not None:
         turn.observed_vector = record.observed_vector
+    if record.final_pose is not None:
+        turn.final_pose = record.final_pose
     if record.motion is not None:
         turn.executed = record.motion.executed
         turn.capture_pose = record.motion.capture_pose

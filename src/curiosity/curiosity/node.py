@@ -13,7 +13,11 @@ nothing learned so far.
 At start it decides the run's identity (RunInfo: run id, preset, seed, parameters, parent run)
 and latches it on /curiosity/run_info, where a recorder finds it whenever it starts. With
 `resume_from` (a run's bag folder) it first re-derives the run's state from the recorded turns
-(curiosity_core.resume) and then goes on for `turns` more turns.
+(curiosity_core.resume), puts the simulated robot where the last recorded turn left it
+(/cozmo/set_pose; a real robot recentres instead), and then goes on for `turns` more turns.
+Every goal carries its turn index, from which the simulator draws the motion's randomness, so
+the resumed turns are those of the uninterrupted run. Before a motion is tried again (after a
+time-out, e.g. a bridge that restarted) the robot is put back where the turn started.
 
 After its `turns` (0: until stopped) the node ends by itself, exit code 0: it sets `done`, and
 run_node stops it as on Ctrl-C (drain: the final snapshot, every subscriber's acknowledgement).
@@ -39,14 +43,15 @@ from curiosity_common.ros.qos import (RUN_INFO_QOS, TREE_PUBLISHER_QOS, TURN_DAT
 from curiosity_common.run_id import check_run_id, make_run_id
 from curiosity_common.topics import (CAMERA_FRAME_ID, EXECUTE_MOTION_ACTION, FRAME_TOPIC,
                                      OBSERVATION_TOPIC, PERCEIVE_SERVICE, POSE_TOPIC,
-                                     RUN_INFO_TOPIC, TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC)
+                                     RECENTRE_ACTION, RUN_INFO_TOPIC, SET_POSE_SERVICE,
+                                     TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC)
 from curiosity_common.tree_updates import is_snapshot_turn
 from curiosity_core.agent import CuriosityAgent, warm_up
 from curiosity_core.turn_loop import NoAnswer, NoResult, NotAccepted, TurnFailed, TurnLoop
-from curiosity_msgs.action import ExecuteMotion
+from curiosity_msgs.action import ExecuteMotion, Recentre
 from curiosity_msgs.msg import (InterestTree, InterestTreeUpdate, MotorCommand, Observation,
                                 RobotPose, RunInfo, Turn)
-from curiosity_msgs.srv import Perceive
+from curiosity_msgs.srv import Perceive, SetPose
 from rcl_interfaces.msg import ParameterDescriptor
 import rclpy
 from rclpy.duration import Duration
@@ -120,14 +125,17 @@ class CuriosityNode(Node):
             self.get_logger().info(f"compiled the core's kernels in {seconds:.1f} s (numba; "
                                    'cached for the next runs)')
         resumed, parent_id = '', ''
+        # Where the run's robot stands before the next turn: a fresh run's at the centre.
+        self._resume_pose, pose = None, RobotPose()
         if p['resume_from']:
-            self.agent, resumed, parent_id = self._resume(p['resume_from'])
+            self.agent, resumed, parent_id, pose = self._resume(p['resume_from'])
+            self._resume_pose = pose
         else:
             self.agent = CuriosityAgent(self.config, self.seed)
         self.loop = TurnLoop(self.agent, self.seed, self._execute_once, self._perceive_once,
                              retries=p['retries'], action_timeout_s=self.action_timeout,
                              service_timeout_s=self.service_timeout,
-                             stopping=self._stop.is_set)
+                             stopping=self._stop.is_set, place=self._place, pose=pose)
         self.run_info = self._run_info(p, parent_id)
         self.create_publisher(RunInfo, RUN_INFO_TOPIC, RUN_INFO_QOS).publish(self.run_info)
         self._turn_publisher = self.create_publisher(Turn, TURN_TOPIC, TURN_PUBLISHER_QOS)
@@ -146,7 +154,9 @@ class CuriosityNode(Node):
         if resumed:
             self.get_logger().info(resumed)
         self._motion = ActionClient(self, ExecuteMotion, EXECUTE_MOTION_ACTION)
+        self._recentre = ActionClient(self, Recentre, RECENTRE_ACTION)
         self._perceive = self.create_client(Perceive, PERCEIVE_SERVICE)
+        self._set_pose = self.create_client(SetPose, SET_POSE_SERVICE)
         self.get_logger().info(
             f"curiosity up, preset '{self.preset}', seed {self.seed}, run "
             f'{self.run_info.run_id}: {self.config.split_rule} split, '
@@ -199,10 +209,16 @@ class CuriosityNode(Node):
                              f'{sorted(recorded)}; this node has seed {self.seed} (pass -p '
                              f'seed:={min(recorded)})')
         agent = rederive(self.config, self.seed, turns, where=str(bag_dir))
+        # The last turn's final pose: a bag of messages version 3 or older has none.
+        last = max(turns, key=lambda turn: int(turn.index)) if turns else None
+        pose = RobotPose() if last is None else getattr(last, 'final_pose', None)
+        if pose is not None:
+            pose = RobotPose(x_mm=float(pose.x_mm), y_mm=float(pose.y_mm),
+                             heading_deg=float(pose.heading_deg))
         return agent, (f'resuming run {chain[-1].run_id}: re-derived {agent.turns} turns '
                        f'({agent.learned} learned, {len(agent.tree.leaves)} categories) from '
                        f'{len(chain)} bag(s); going on for {self.turns} more turns'), \
-            chain[-1].run_id
+            chain[-1].run_id, pose
 
     # -- the loop -------------------------------------------------------------------------
 
@@ -238,15 +254,17 @@ class CuriosityNode(Node):
 
     def destroy_node(self):
         """Release the action client before the node."""
-        motion = getattr(self, '_motion', None)
-        if motion is not None:
-            # rclpy's ActionClient keeps a rosout sublogger ('curiosity.action_client') until
-            # its logger object is collected; while it lives, the plain 'curiosity' logger still
-            # routes to the node's dead rosout publisher and the last log line fails.
-            motion.destroy()
-            self._motion = None
-            del motion
-            gc.collect()
+        for name in ('_motion', '_recentre'):
+            client = getattr(self, name, None)
+            if client is not None:
+                # rclpy's ActionClient keeps a rosout sublogger ('curiosity.action_client')
+                # until its logger object is collected; while it lives, the plain 'curiosity'
+                # logger still routes to the node's dead rosout publisher and the last log line
+                # fails.
+                client.destroy()
+                setattr(self, name, None)
+                del client
+        gc.collect()
         return super().destroy_node()
 
     def _wait(self, future, timeout):
@@ -287,6 +305,8 @@ class CuriosityNode(Node):
         try:
             if not self._wait_for_peers():
                 return
+            if not self._start_where_the_run_was():
+                return
             done = 0
             while not self._stop.is_set() and (self.turns == 0 or done < self.turns):
                 record = self.loop.turn()
@@ -310,10 +330,64 @@ class CuriosityNode(Node):
                                                           or count == self.turns):
             self.get_logger().info(progress_line(count, self.turns, record))
 
-    def _execute_once(self, goal):
+    def _start_where_the_run_was(self):
+        """For a resumed run: put the robot where the last recorded turn left it."""
+        if not self.get_parameter('resume_from').value:
+            return True
+        if self._resume_pose is None:
+            self.get_logger().warning(
+                'the resumed bag records no final poses (messages version 3 or older): the '
+                'robot goes on from where it stands, so the resumed turns differ from an '
+                'uninterrupted run')
+            return True
+        placed, why = self._place(self._resume_pose)
+        if placed or self._stop.is_set():
+            return not self._stop.is_set()
+        # A real robot cannot be put anywhere: it recentres (and the run differs).
+        self.get_logger().warning(f'{why}: recentring instead; the resumed turns differ from '
+                                  'an uninterrupted run')
+        sent = self._recentre.send_goal_async(Recentre.Goal(use_cube=True))
+        if self._wait(sent, self.service_timeout) and sent.result().accepted:
+            self._wait(sent.result().get_result_async(), self.action_timeout)
+        self.loop.pose = RobotPose()
+        return not self._stop.is_set()
+
+    def _place(self, pose):
+        """Put the robot at pose (/cozmo/set_pose); return (placed, why not)."""
+        where = (f'({pose.x_mm:.2f} mm, {pose.y_mm:.2f} mm, {pose.heading_deg:.2f} deg)')
+        waited = 0.0
+        while not self._set_pose.service_is_ready():
+            if waited >= self.service_timeout or self._stop.wait(0.2):
+                why = (f'could not put the robot at {where}: {SET_POSE_SERVICE} is not '
+                       f'served within {self.service_timeout:g} s')
+                self.get_logger().warning(why)
+                return False, why
+            waited += 0.2
+        # The bridge refuses while a goal runs: the first try's goal may still be finishing.
+        deadline = time.monotonic() + self.service_timeout
+        while not self._stop.is_set():
+            future = self._set_pose.call_async(SetPose.Request(pose=pose))
+            if not self._wait(future, self.service_timeout):
+                why = f'could not put the robot at {where}: {SET_POSE_SERVICE} did not answer'
+                break
+            answer = future.result()
+            if answer.success:
+                self.get_logger().info(f'robot put back at {where}, where the run had it')
+                return True, ''
+            why = f'could not put the robot at {where}: {answer.message}'
+            if 'busy' not in answer.message or time.monotonic() > deadline:
+                break
+            self._stop.wait(0.1)
+        else:
+            return False, 'stopped'
+        self.get_logger().warning(why)
+        return False, why
+
+    def _execute_once(self, goal, turn_index):
         request = ExecuteMotion.Goal(command=MotorCommand(rotation_deg=float(goal[0]),
                                                           distance_mm=float(goal[1])),
-                                     return_to_centre=self.return_to_centre)
+                                     return_to_centre=self.return_to_centre,
+                                     turn_index=int(turn_index))
         request.time_allowance = Duration(seconds=self.action_timeout).to_msg()
         sent = self._motion.send_goal_async(request)
         if not self._wait(sent, self.service_timeout):
@@ -328,7 +402,8 @@ class CuriosityNode(Node):
         answer = result.result().result
         if answer.error_code != ExecuteMotion.Result.ERROR_NONE:
             raise TurnFailed(Turn.STATUS_MOTION_FAILED,
-                             f'bridge error {answer.error_code}: {answer.error_msg}')
+                             f'bridge error {answer.error_code}: {answer.error_msg}',
+                             motion=answer)
         return answer
 
     def _perceive_once(self, frame):

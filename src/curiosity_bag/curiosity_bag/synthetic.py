@@ -115,7 +115,8 @@ def turn_cdr(index, seed=0, goal=(10.0, 5.0), observed=None, status=0, competenc
         goal=motor(rotation_deg=float(goal[0]), distance_mm=float(goal[1])),
         goal_was_random=False, executed=motor(rotation_deg=float(goal[0]),
                                               distance_mm=float(goal[1])),
-        capture_pose=pose, frame_index=index, predicted_vector=np.zeros(observed.size, np.float32),
+        capture_pose=pose, final_pose=pose, frame_index=index,
+        predicted_vector=np.zeros(observed.size, np.float32),
         observed_vector=observed, object_present=True, encoder_name='fake', competence=competence,
         region_id=0, category_id=0, learning_progress=0.0, region_count=1, motion_time_s=0.0,
         perception_time_s=0.0, model_time_s=0.0, status=status, status_message='')

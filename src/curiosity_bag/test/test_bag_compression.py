@@ -222,18 +222,23 @@ def test_sigkill_after_n_acknowledged_writes_loses_none_of_them(tmp_path, after)
     # the middle of the next one, sometimes at a split.
     bag = tmp_path / 'run'
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
-    child = subprocess.Popen([sys.executable, '-c', CHILD, str(bag),
-                              str(pathlib.Path(__file__).parent)],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    errors = tmp_path / 'child.err'
+    with errors.open('wb') as stderr:
+        child = subprocess.Popen([sys.executable, '-c', CHILD, str(bag),
+                                  str(pathlib.Path(__file__).parent)],
+                                 stdout=subprocess.PIPE, stderr=stderr, env=env)
     acknowledged = []
     try:
         while len(acknowledged) < after:
             line = child.stdout.readline()
-            assert line, child.stderr.read().decode()
+            assert line, errors.read_text()
             acknowledged.append(line.split())
     finally:
         child.send_signal(signal.SIGKILL)
-        rest, _ = child.communicate(timeout=30)
+        # Through the same buffered reader: readline() may have read lines ahead, which
+        # communicate() (reading the pipe itself) would skip.
+        rest = child.stdout.read()
+        child.wait(timeout=30)
     acknowledged += [line.split() for line in rest.splitlines()]    # written before the kill
     assert child.returncode == -signal.SIGKILL
     reindex(bag)

@@ -7,6 +7,7 @@ GROUND_TRUTH_TOPIC = '/cozmo/ground_truth'
 ARENA_TOPIC = '/cozmo/arena'
 EXECUTE_MOTION_ACTION = '/cozmo/execute_motion'
 RECENTRE_ACTION = '/cozmo/recentre'
+SET_POSE_SERVICE = '/cozmo/set_pose'
 
 PERCEIVE_SERVICE = '/perception/perceive'
 LIVE_OBSERVATION_TOPIC = '/perception/observation'

@@ -2,17 +2,24 @@
 """
 One action/perception turn of the IAC loop, with the world injected: no ROS here.
 
-    loop = TurnLoop(agent, seed, execute=..., perceive=..., retries=1)
+    loop = TurnLoop(agent, seed, execute=..., perceive=..., retries=1, place=..., pose=...)
     record = loop.turn()          # a TurnRecord, failed or not; None when stopped mid-turn
 
-`execute(goal)` moves the robot and returns its motion result (anything with `frame` and
-`frame_index`; the node passes the ExecuteMotion result through). It raises NotAccepted when the
-bridge did not accept the goal in time, NoResult when the result did not come in time (after
-cancelling the goal), or TurnFailed for a rejection or an error. `perceive(frame)` returns the
-observation (anything with `sensory_vector`, `object_present`, `encoder_name`), raises NoAnswer
-on a time-out or TurnFailed on an error. A time-out is tried again `retries` times; then the
-turn is marked failed with the status of what ran out and the loop goes on. A malformed
-observation is STATUS_INVALID_OBSERVATION and never reaches the models.
+`execute(goal, turn_index)` moves the robot and returns its motion result (anything with
+`frame`, `frame_index` and `final_pose`; the node passes the ExecuteMotion result through). It
+raises NotAccepted when the bridge did not accept the goal in time, NoResult when the result did
+not come in time (after cancelling the goal), or TurnFailed for a rejection or an error (with the
+motion's result, when one came). `perceive(frame)` returns the observation (anything with
+`sensory_vector`, `object_present`, `encoder_name`), raises NoAnswer on a time-out or TurnFailed
+on an error. A time-out is tried again `retries` times; then the turn is marked failed with the
+status of what ran out and the loop goes on. A malformed observation is
+STATUS_INVALID_OBSERVATION and never reaches the models.
+
+The loop keeps the robot's pose between turns (`pose`: where the run's robot stands, as the last
+motion result said). Before a motion is tried again, `place(pose)` puts the robot back there:
+the first try may have moved it, or the bridge may have restarted meanwhile, and the turn must
+start where it would have. Each record's `final_pose` is the pose after its motion (the pose it
+started from when no result came).
 """
 
 from dataclasses import dataclass
@@ -26,9 +33,9 @@ from curiosity_core.agent import InvalidObservation
 class TurnFailed(Exception):
     """A turn could not be completed; carries the Turn status and a message."""
 
-    def __init__(self, status, message):
+    def __init__(self, status, message, motion=None):
         super().__init__(message)
-        self.status = status
+        self.status, self.motion = status, motion     # motion: the failed motion's result
 
 
 class NotAccepted(Exception):
@@ -65,6 +72,7 @@ class TurnRecord:
     motion_time_s: float = 0.0
     perception_time_s: float = 0.0
     model_time_s: float = 0.0
+    final_pose: object = None          # the robot's pose after the turn (see the module)
     motion: object = None              # execute()'s result, when the motion succeeded
     observation: object = None         # perceive()'s result, when perception answered
 
@@ -73,9 +81,11 @@ class TurnLoop:
     """Runs turns of an agent against injected execute and perceive callables."""
 
     def __init__(self, agent, seed, execute, perceive, retries=1, action_timeout_s=60.0,
-                 service_timeout_s=10.0, stopping=lambda: False, clock=time.monotonic):
+                 service_timeout_s=10.0, stopping=lambda: False, clock=time.monotonic,
+                 place=None, pose=None):
         self.agent, self.seed = agent, seed
-        self._execute, self._perceive = execute, perceive
+        self._execute, self._perceive, self._place = execute, perceive, place
+        self.pose = pose
         self.retries = retries
         self.action_timeout_s, self.service_timeout_s = action_timeout_s, service_timeout_s
         self.stopping, self.clock = stopping, clock
@@ -93,8 +103,10 @@ class TurnLoop:
         if proposal.prediction is not None:
             record.predicted_vector = proposal.prediction.tolist()
         started = self.clock()
+        record.final_pose = self.pose
         try:
-            record.motion = self.execute(proposal.goal)
+            record.motion = self.execute(proposal.goal, record.index)
+            record.final_pose = record.motion.final_pose
             record.motion_time_s = self.clock() - started
             started = self.clock()
             observation = record.observation = self.perceive(record.motion.frame)
@@ -116,15 +128,20 @@ class TurnLoop:
                 return None
             self.failed += 1
             record.status, record.status_message = failure.status, str(failure)
+            if failure.motion is not None:
+                record.final_pose = failure.motion.final_pose
         record.region_count = len(self.agent.tree.leaves)
+        self.pose = record.final_pose
         return record
 
-    def execute(self, goal):
+    def execute(self, goal, turn_index=None):
         """Run the motion of goal, again after a time-out; TurnFailed when every try fails."""
         tries, unaccepted = self.retries + 1, 0
-        for _ in range(tries):
+        for attempt in range(tries):
+            if attempt and self._place is not None and self.pose is not None:
+                self._place(self.pose)
             try:
-                return self._execute(goal)
+                return self._execute(goal, turn_index)
             except NotAccepted:
                 unaccepted += 1
             except NoResult:

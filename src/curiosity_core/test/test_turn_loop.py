@@ -21,16 +21,21 @@ class World:
 
     def __init__(self, motions=(), observations=()):
         self.motions, self.observations = list(motions), list(observations)
-        self.goals, self.frames = [], []
+        self.goals, self.frames, self.indices, self.placed = [], [], [], []
 
-    def execute(self, goal):
+    def execute(self, goal, turn_index):
         self.goals.append(tuple(goal))
+        self.indices.append(turn_index)
         answer = self.motions.pop(0) if self.motions else 'ok'
         if isinstance(answer, Exception):
             raise answer
         index = len(self.goals)
         return SimpleNamespace(frame=f'frame {index}', frame_index=index,
-                               executed=tuple(goal), capture_pose=(0.0, 0.0, goal[0]))
+                               executed=tuple(goal), capture_pose=(0.0, 0.0, goal[0]),
+                               final_pose=('after', turn_index))
+
+    def place(self, pose):
+        self.placed.append((len(self.goals), pose))
 
     def perceive(self, frame):
         self.frames.append(frame)
@@ -130,3 +135,25 @@ def test_retries_count_the_tries(retries):
     world = World(motions=[NoResult()] * (retries + 1))
     record = _loop(world, retries=retries).turn()
     assert len(world.goals) == retries + 1 and f'({retries + 1} tries)' in record.status_message
+
+
+def test_the_pose_goes_from_turn_to_turn_and_a_retry_starts_where_the_turn_did():
+    world = World(motions=['ok', NoResult(), 'ok',
+                           TurnFailed(STATUS_MOTION_FAILED, 'aborted',
+                                      motion=SimpleNamespace(final_pose='aborted there')),
+                           NotAccepted(), NotAccepted()])
+    loop = TurnLoop(CuriosityAgent(CONFIG, 2), 2, world.execute, world.perceive, retries=1,
+                    place=world.place, pose='centre')
+    records = [loop.turn() for _ in range(4)]
+    assert world.indices == [0, 1, 1, 2, 3, 3]
+    # Placed before each second try, at the pose the turn started from.
+    assert world.placed == [(2, ('after', 0)), (5, 'aborted there')]
+    assert [r.final_pose for r in records] == [('after', 0), ('after', 1), 'aborted there',
+                                               'aborted there']
+    assert records[3].status == STATUS_MOTION_TIMEOUT and loop.pose == 'aborted there'
+
+
+def test_without_a_place_callable_a_retry_only_sends_again():
+    world = World(motions=[NoResult()])
+    loop = TurnLoop(CuriosityAgent(CONFIG, 2), 2, world.execute, world.perceive, pose='centre')
+    assert loop.turn().status == STATUS_OK and world.placed == [] and len(world.goals) == 2

@@ -16,6 +16,7 @@ MotorCommand goal                   # the motor goal the interest model chose
 bool goal_was_random                # true when epsilon-greedy drew a random leaf (exploration)
 MotorCommand executed               # what the robot reports it did (turns drift by up to 2 deg)
 RobotPose capture_pose              # pose when the frame was captured
+RobotPose final_pose                # pose at the end of the motion (after the return and any recentre); without a motion result, the pose the turn started from
 uint64 frame_index                  # index of the captured frame in the camera stream (pairs with GroundTruth)
 
 float32[] predicted_vector          # sensory vector the sensorimotor model (LWLR) predicted for the goal

@@ -5,6 +5,9 @@ The simulator as a bridge back-end: SimArena for the motion, Renderer for the fr
 With time_scale 0 (the default) motions are instant; with 1 they take as long as on the robot
 (turn_speed_dps, drive_speed_mmps of the layout), in steps that report progress and can be
 stopped, which is how cancel and time-outs are exercised without a robot.
+
+A motion's randomness (its errors, its frame's noise) comes from the seed and the key that
+begin_motion gave: (0, turn index) for a turn of a run, (1, n) for the n-th goal without one.
 """
 
 import threading
@@ -12,7 +15,7 @@ import time
 
 from .arena import SimArena
 from .camera import Renderer
-from ..backend import Backend, Capture
+from ..backend import Backend, BackendError, Capture
 
 STREAM_KEY, CAPTURE_KEY = 1, 2      # noise streams: live frames and captures never share noise
 STEP_S = 0.02                       # real-time motions advance in steps of this length
@@ -28,12 +31,27 @@ class SimBackend(Backend):
         self.arena = SimArena(layout, seed)
         self.renderer = Renderer(layout, seed, base_dir=base_dir, noise=noise)
         self._lock = threading.Lock()           # the stream thread reads the pose
-        self._captures = 0
+        self._motion_key = (1, 0)
         self._streamed = 0
 
     def pose(self):
         """Return the robot's true pose."""
         with self._lock:
+            return self.arena.pose
+
+    def begin_motion(self, key):
+        """Draw the next motion's errors and its capture's noise from (seed, key)."""
+        with self._lock:
+            self._motion_key = tuple(int(k) for k in key)
+            self.arena.begin_motion(self._motion_key)
+
+    def place(self, pose):
+        """Put the robot at pose; BackendError when it cannot stand there."""
+        with self._lock:
+            problem = self.arena.check_pose(pose)
+            if problem is not None:
+                raise BackendError(problem)
+            self.arena.place(pose)
             return self.arena.pose
 
     def check_drive(self, distance_mm):
@@ -74,12 +92,11 @@ class SimBackend(Backend):
                           progress, stop)
 
     def capture(self):
-        """Render the frame at the true pose, from the capture noise stream."""
+        """Render the frame at the true pose, with the current motion's capture noise."""
         with self._lock:
-            pose, index = self.arena.pose, self._captures
-            self._captures += 1
-        frame = self.renderer.render(pose, (CAPTURE_KEY, index))
-        return Capture(frame.rgb, pose, frame.in_view, index)
+            pose, key = self.arena.pose, self._motion_key
+        frame = self.renderer.render(pose, (CAPTURE_KEY, *key))
+        return Capture(frame.rgb, pose, frame.in_view, key[-1])
 
     def stream_frame(self):
         """Render a live frame at the true pose, from the stream noise stream."""

@@ -44,6 +44,24 @@ def _one_line(error):
     return text.split(" rcl node's context")[0].strip(' ,')
 
 
+def shut_down(executor, timeout_s):
+    """
+    Shut executor down and wait for the callbacks it still runs; True when none is left.
+
+    rclpy 7.1's Executor.shutdown() sets its shut-down flag and then tests that same flag
+    before waiting, so it never waits; a MultiThreadedExecutor's thread pool also keeps the
+    callbacks it has queued. A callback that runs on after destroy_node() fails on its
+    destroyed handle inside a task nobody awaits, printed at exit as "The following exception
+    was never retrieved: ... cannot use Destroyable" (the bridge's action servers).
+    """
+    executor.shutdown(timeout_sec=timeout_s)
+    pool = getattr(executor, '_executor', None)         # MultiThreadedExecutor's pool
+    if pool is not None:
+        pool.shutdown(wait=False, cancel_futures=True)   # drop what has not started yet
+    tracker = getattr(executor, '_work_tracker', None)   # counts the callbacks running
+    return tracker.wait(timeout_s) if tracker is not None else True
+
+
 def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
              executor_class=SingleThreadedExecutor, period_s=0.1):
     """Create node_class(), spin it until asked to stop; return the process's exit code."""
@@ -81,7 +99,7 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
         if node is not None and hasattr(node, 'finish'):
             summary = node.finish()
         if executor is not None:
-            executor.shutdown(timeout_sec=5.0)
+            shut_down(executor, timeout_s=5.0)
         if node is not None:
             node.destroy_node()
             # The node is destroyed: log through the plain logger, not its rosout publisher.

@@ -1,0 +1,41 @@
+# Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
+"""run_node's shutdown: no callback outlives the executor into a destroyed node."""
+
+import threading
+import time
+
+from curiosity_common.ros.node_main import shut_down
+import rclpy
+from rclpy.context import Context
+from rclpy.executors import MultiThreadedExecutor
+
+
+def test_shut_down_waits_for_the_callback_in_flight_and_drops_the_queued_ones():
+    context = Context()
+    rclpy.init(context=context)
+    try:
+        node = rclpy.create_node('shut_down_test', context=context)
+        started, finished, calls = threading.Event(), threading.Event(), []
+
+        def slow():
+            calls.append(time.monotonic())
+            started.set()
+            time.sleep(0.5)
+            finished.set()
+
+        node.create_timer(0.01, slow)
+        executor = MultiThreadedExecutor(num_threads=2, context=context)
+        executor.add_node(node)
+        deadline = time.monotonic() + 10
+        while not started.is_set() and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        assert started.is_set()
+        # rclpy's own shutdown() returns at once, with the callback still running.
+        assert shut_down(executor, timeout_s=5.0)
+        assert finished.is_set()
+        count = len(calls)
+        time.sleep(0.2)
+        assert len(calls) == count          # nothing queued ran after it
+        node.destroy_node()
+    finally:
+        context.try_shutdown()
