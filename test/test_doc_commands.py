@@ -29,6 +29,8 @@ RUNNER = 'test/test_experiment_runner.py::test_short_run_end_to_end (a short run
 ARENA_RUN = ('test/test_experiment_runner.py::test_the_arena_a_run_asked_for_reaches_its_bag_'
              'and_report (a shipped name, a short run)')
 WORKSPACE = 'test/test_workspace.py'
+FAULTS = ('test/test_faults.py::test_the_quick_fault_suite_tries_every_kind_handles_each_'
+          'cleanly_and_loses_nothing')
 NEEDS_ROS = 'not run: needs a ROS 2 Jazzy install (/opt/ros/jazzy), which this machine has not'
 LONG = 'not run: hours of CPU on these 2 cores; the same command with fewer runs or turns is '
 
@@ -152,6 +154,14 @@ CHECKS = {
         'test/test_launch.py::test_the_launch_file_shows_its_arguments',
     'ros2 launch src/curiosity_bringup/launch/experiment.launch.xml preset:=baseline '
     'layout:=close_pair turns:=30': 'test/test_launch.py (a launch file by its path)',
+    # docs/faults.md
+    'python bench/faults.py': 'not run: every case of every kind (minutes); its quick subset is '
+                              + FAULTS,
+    'python bench/faults.py --quick': FAULTS,
+    'python bench/faults.py --kinds kill-bridge,kill-curiosity --keep /tmp/faults':
+        FAULTS + ' (those kinds among the others)',
+    'python bench/faults.py --list':
+        'test/test_faults.py::test_the_suite_lists_its_kinds_and_refuses_an_unknown_one',
     # docs/extending.md
     'cd ~/my_ws': OVERLAY,
     'colcon build': OVERLAY,

@@ -50,13 +50,16 @@ class ReplayNode(Node):
             f"{p['tree_update_topic']}")
 
     def _on_recorded_turn(self, turn):
+        refused, duplicates = len(self.checker.refused), len(self.checker.duplicates)
         checks = self.checker.on_turn(turn.index, turn.status == Turn.STATUS_OK,
                                       [turn.goal.rotation_deg, turn.goal.distance_mm],
                                       list(turn.predicted_vector), list(turn.observed_vector),
                                       turn.competence)
-        if self.checker.refused and self.checker.refused[-1][0] == turn.index:
-            self.get_logger().warning(f'replay: turn {turn.index} refused: '
-                                      f'{self.checker.refused[-1][1]}')
+        # Only what this turn added: a real turn after a refused copy of it says nothing.
+        for index, reason in self.checker.refused[refused:]:
+            self.get_logger().warning(f'replay: turn {index} refused: {reason}')
+        for index, reason in self.checker.duplicates[duplicates:]:
+            self.get_logger().warning(f'replay: turn {index}: {reason}')
         self._report(checks)
 
     def _on_recorded_tree(self, tree):

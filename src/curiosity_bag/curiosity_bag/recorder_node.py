@@ -32,6 +32,7 @@ Crash safety comes from curiosity_bag.bag_writer (every message flushed, files s
 import datetime
 import json
 import pathlib
+import re
 import threading
 import time
 
@@ -139,6 +140,25 @@ class RunEnd:
         return self.reason
 
 
+def bag_folder_name(announced, preset, seed):
+    """
+    Return (folder name, problem) for the run id a RunInfo announced ('' = none announced).
+
+    The id names a folder under bag_root, so one that could name anything else ('../x', an
+    absolute path, '..', a control character: a hostile or broken RunInfo) is not used as it
+    is: its unsafe characters become '-' (the run id rule, curiosity_common.run_id), or, if
+    nothing is left, the id is made from the preset and seed. problem says why (None if the id
+    was fine).
+    """
+    if not announced:
+        return make_run_id(preset, seed), None
+    try:
+        return check_run_id(announced), None
+    except ValueError as error:
+        safe = re.sub(r'[^A-Za-z0-9_.-]+', '-', announced).strip('.-')
+        return (safe or make_run_id(preset, seed)), str(error)
+
+
 def _qos(depth, transient_local):
     # A deep queue whatever the publisher's depth: a latched topic still gives a late joiner
     # only what the publisher kept, and a burst never overflows the recorder.
@@ -235,8 +255,14 @@ class RecorderNode(Node):
         if self.run is None:
             info['seed'] = self._held_seed()
         root = pathlib.Path(self.p['bag_root'])
-        run_id = (self.p['run_id'] or info.get('run_id')
-                  or make_run_id(info['preset'], info['seed']))
+        run_id = self.p['run_id']         # checked at start-up
+        if not run_id:
+            announced = info.get('run_id') or ''
+            run_id, problem = bag_folder_name(announced, info['preset'], info['seed'])
+            if problem:
+                self.get_logger().warning(
+                    f"the run's RunInfo names the run id {announced!r}, which cannot name a "
+                    f'bag folder ({problem}); recording it as {run_id!r}')
         candidate, n = run_id, 1
         while (root / candidate).exists():
             candidate, n = f'{run_id}-{n}', n + 1

@@ -8,13 +8,16 @@ as its root's point_count, and the turn of its turn_index processed (an initial 
 no points, is compared before any turn). An update is compared with what the rebuilt tree
 changed in the same turn (curiosity_common.tree_updates), kept when that turn was learned, so
 updates may come before or after the turns past them. Only STATUS_OK turns
-are learned, as in the live loop.
+are learned, as in the live loop. A second copy of a turn is ignored: silently when it is the
+same turn again (a re-delivery), named in `duplicates` when its values differ.
 """
 
 from dataclasses import dataclass, field
+import hashlib
 
 from curiosity_core.agent import CuriosityAgent, InvalidObservation
 from curiosity_core.interest_tree import diff_regions
+import numpy as np
 
 
 @dataclass
@@ -39,6 +42,8 @@ class ReplayChecker:
         self.agent = CuriosityAgent(config, seed)
         self.processed = set()        # turn indices seen, any status
         self.refused = []             # (turn index, reason) of OK turns that could not be learned
+        self.duplicates = []          # (turn index, reason) of other copies of a turn, ignored
+        self._fingerprints = {}       # turn index -> digest of the copy processed
         self.competence_mismatches = 0
         self.checks = []
         self._pending = []            # (turn_index, regions, base point count or None)
@@ -46,7 +51,11 @@ class ReplayChecker:
 
     def on_turn(self, index, ok, goal, prediction, observed, competence=None):
         """Take one recorded turn; return the snapshot checks it made possible."""
+        fingerprint = _fingerprint(ok, goal, prediction, observed, competence)
         if index in self.processed:
+            if self._fingerprints.get(index) != fingerprint:
+                self.duplicates.append((index, 'another copy with other values came after the '
+                                               'one replayed; ignored'))
             return []
         if ok:
             mark = self.agent.tree_mark()
@@ -60,6 +69,7 @@ class ReplayChecker:
                 self.competence_mismatches += 1
             self._changes[index] = self.agent.regions_since(mark)
         self.processed.add(index)
+        self._fingerprints[index] = fingerprint
         return self._compare_ready()
 
     def on_snapshot(self, turn_index, regions):
@@ -97,3 +107,12 @@ class ReplayChecker:
     def pending(self):
         """Return the turn indices of the snapshots and updates not compared yet."""
         return [turn_index for turn_index, _, _ in self._pending]
+
+
+def _fingerprint(ok, goal, prediction, observed, competence):
+    """Return a short digest of a turn's values (a digest: a run's vectors are kilobytes)."""
+    digest = hashlib.blake2b(digest_size=16)
+    digest.update(repr((bool(ok), [float(v) for v in goal], competence)).encode())
+    for vector in (prediction, observed):
+        digest.update(np.asarray(vector, np.float64).tobytes())
+    return digest.digest()

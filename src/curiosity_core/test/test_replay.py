@@ -95,6 +95,20 @@ def test_a_refused_corrupt_copy_does_not_shadow_the_real_turn():
     assert len(checker.checks) == 41 and all(check.matches for check in checker.checks)
 
 
+def test_a_second_copy_of_a_turn_is_ignored_and_named_when_it_differs():
+    config, messages = _recording(turns=40)
+    kind, index, ok, goal, prediction, observed, competence = messages[5]
+    other = observed.copy()
+    other[0] += 0.25
+    played = messages[:6] + [messages[5], (kind, index, ok, goal, prediction, other,
+                                           competence)] + messages[6:]
+    checker = _play(config, played)
+    # The identical re-delivery says nothing; the copy with other values is named.
+    assert checker.duplicates == [(index, 'another copy with other values came after the one '
+                                          'replayed; ignored')]
+    assert checker.refused == [] and all(check.matches for check in checker.checks)
+
+
 def _recording_with_updates(turns=120, fail_every=9):
     """Return (config, turn messages, update messages) of a run that publishes updates."""
     updates = []
