@@ -7,7 +7,7 @@ A run whose curiosity node, then whose bridge, is SIGKILLed mid-run and resumed.
     source ros2_ws/setup.bash
     python bench/kill_resume.py [--preset experiment2] [--seed 0] [--turns 300]
                                 [--kill-curiosity-at 100] [--kill-bridge-at 200]
-                                [--domain-id N] [--keep DIR] [--json FILE]
+                                [--bridge-down-s S] [--domain-id N] [--keep DIR] [--json FILE]
 
 Starts the nodes of the experiment runner's plan (`ros2 run curiosity_bringup experiment`:
 recorder, bridge, perception, curiosity; wac is left out, it records nothing), each a process of
@@ -17,9 +17,10 @@ its own, on a DDS domain of its own, twice:
 2. interrupted: the same run; once the curiosity node has logged turn --kill-curiosity-at, it
    is SIGKILLed, its recorder is stopped (Ctrl-C) and the run is resumed as docs/nodes.md says
    (a new recorder, `curiosity -p resume_from:=<bag>` for the turns left; bridge and perception
-   go on). Once the run is at turn --kill-bridge-at, the bridge is SIGKILLed and started again;
-   the curiosity node's motion times out, and its retry puts the new bridge's robot where the
-   turn started (/cozmo/set_pose) before it sends the goal again.
+   go on). Once the run is at turn --kill-bridge-at, the bridge is SIGKILLed and started again
+   (--bridge-down-s later); the curiosity node's motion times out, and its retry puts the new
+   bridge's robot where the turn started (/cozmo/set_pose) before it sends the goal again (no
+   goal while no bridge can be placed).
 
 Then it compares every turn of the interrupted run's bags (the run and its resumed child, read
 with curiosity_bag's RunBag) with the uninterrupted run's, field by field: indices, goals,
@@ -150,7 +151,7 @@ def run_whole(plan, env, logs):
     return plan.bag
 
 
-def run_interrupted(plan, env, logs, kill_curiosity_at, kill_bridge_at):
+def run_interrupted(plan, env, logs, kill_curiosity_at, kill_bridge_at, bridge_down_s=0.0):
     """Run the run with its two kills; return (parent bag, child bag, what happened)."""
     graph, planned = Graph(env, logs), dict(commands(plan))
     events = {}
@@ -184,6 +185,7 @@ def run_interrupted(plan, env, logs, kill_curiosity_at, kill_bridge_at):
                                    + graph.log('curiosity-child')[-2000:])
             graph.kill('bridge')
             events['bridge_killed_after_turn'] = recorded + left
+            time.sleep(bridge_down_s)       # the outage: curiosity's tries find no bridge
             graph.start('bridge', planned['bridge'], log_name='bridge-restarted')
         if curiosity.wait(timeout=600) != 0:
             raise RuntimeError('the resumed curiosity node failed:\n'
@@ -238,6 +240,8 @@ def main(argv=None):
     parser.add_argument('--kill-bridge-at', type=int, default=None,
                         help='turn after which the bridge is killed (default: two thirds, '
                         '+ 2)')
+    parser.add_argument('--bridge-down-s', type=float, default=0.0,
+                        help='seconds between the bridge kill and its new start (default 0)')
     parser.add_argument('--domain-id', type=int, default=None)
     parser.add_argument('--keep', default='', help='keep the bags and logs in this folder')
     parser.add_argument('--json', default='', help='write the summary to this file')
@@ -265,7 +269,7 @@ def main(argv=None):
         print(f'interrupted run: curiosity SIGKILLed after turn {first} and resumed, the '
               f'bridge SIGKILLed after turn {second} and started again', flush=True)
         parent, child, events = run_interrupted(cut, env, out / 'interrupted' / 'logs',
-                                                first, second)
+                                                first, second, args.bridge_down_s)
         summary = dict(compare(whole_bag, child), **events, preset=args.preset, seed=args.seed,
                        seconds=round(time.monotonic() - started, 1))
     finally:

@@ -61,6 +61,8 @@ from sensor_msgs.msg import Image
 
 # How long, at shutdown, the turn data waits for its subscribers' acknowledgements.
 ACK_TIMEOUT_S = 10.0
+# What placing the robot (/cozmo/set_pose) came to.
+PLACED, NOT_NOW, CANNOT = 'placed', 'not now', 'cannot'
 
 
 def progress_line(count, turns, record):
@@ -340,8 +342,11 @@ class CuriosityNode(Node):
                 'robot goes on from where it stands, so the resumed turns differ from an '
                 'uninterrupted run')
             return True
-        placed, why = self._place(self._resume_pose)
-        if placed or self._stop.is_set():
+        for _ in range(self.loop.retries + 1):
+            state, why = self._place_robot(self._resume_pose)
+            if state != NOT_NOW or self._stop.is_set():
+                break
+        if state == PLACED or self._stop.is_set():
             return not self._stop.is_set()
         # A real robot cannot be put anywhere: it recentres (and the run differs).
         self.get_logger().warning(f'{why}: recentring instead; the resumed turns differ from '
@@ -353,18 +358,23 @@ class CuriosityNode(Node):
         return not self._stop.is_set()
 
     def _place(self, pose):
-        """Put the robot at pose (/cozmo/set_pose); return (placed, why not)."""
-        where = (f'({pose.x_mm:.2f} mm, {pose.y_mm:.2f} mm, {pose.heading_deg:.2f} deg)')
+        """Place the robot for the turn loop: True placed, False not now (no goal), None never."""
+        return {PLACED: True, NOT_NOW: False, CANNOT: None}[self._place_robot(pose)[0]]
+
+    def _place_robot(self, pose):
+        """Put the robot at pose (/cozmo/set_pose); return (PLACED, NOT_NOW or CANNOT, why)."""
+        where = f'({pose.x_mm:.2f} mm, {pose.y_mm:.2f} mm, {pose.heading_deg:.2f} deg)'
         waited = 0.0
         while not self._set_pose.service_is_ready():
             if waited >= self.service_timeout or self._stop.wait(0.2):
                 why = (f'could not put the robot at {where}: {SET_POSE_SERVICE} is not '
                        f'served within {self.service_timeout:g} s')
                 self.get_logger().warning(why)
-                return False, why
+                return NOT_NOW, why
             waited += 0.2
         # The bridge refuses while a goal runs: the first try's goal may still be finishing.
         deadline = time.monotonic() + self.service_timeout
+        state = NOT_NOW
         while not self._stop.is_set():
             future = self._set_pose.call_async(SetPose.Request(pose=pose))
             if not self._wait(future, self.service_timeout):
@@ -373,15 +383,18 @@ class CuriosityNode(Node):
             answer = future.result()
             if answer.success:
                 self.get_logger().info(f'robot put back at {where}, where the run had it')
-                return True, ''
+                return PLACED, ''
             why = f'could not put the robot at {where}: {answer.message}'
-            if 'busy' not in answer.message or time.monotonic() > deadline:
+            if 'busy' not in answer.message:
+                state = CANNOT          # a real robot, or a pose off the floor
+                break
+            if time.monotonic() > deadline:
                 break
             self._stop.wait(0.1)
         else:
-            return False, 'stopped'
+            return NOT_NOW, 'stopped'
         self.get_logger().warning(why)
-        return False, why
+        return state, why
 
     def _execute_once(self, goal, turn_index):
         request = ExecuteMotion.Goal(command=MotorCommand(rotation_deg=float(goal[0]),

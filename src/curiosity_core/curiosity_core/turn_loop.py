@@ -18,8 +18,10 @@ STATUS_INVALID_OBSERVATION and never reaches the models.
 The loop keeps the robot's pose between turns (`pose`: where the run's robot stands, as the last
 motion result said). Before a motion is tried again, `place(pose)` puts the robot back there:
 the first try may have moved it, or the bridge may have restarted meanwhile, and the turn must
-start where it would have. Each record's `final_pose` is the pose after its motion (the pose it
-started from when no result came).
+start where it would have. place returns True (placed), None (this robot cannot be placed: the
+goal goes anyway) or False (not now: no bridge to place it, or a busy one), and then the goal is
+not sent: that try counts as a goal not accepted, and the next try places again. Each record's
+`final_pose` is the pose after its motion (the pose it started from when no result came).
 """
 
 from dataclasses import dataclass
@@ -139,7 +141,9 @@ class TurnLoop:
         tries, unaccepted = self.retries + 1, 0
         for attempt in range(tries):
             if attempt and self._place is not None and self.pose is not None:
-                self._place(self.pose)
+                if self._place(self.pose) is False:
+                    unaccepted += 1     # a goal now would start from the wrong pose
+                    continue
             try:
                 return self._execute(goal, turn_index)
             except NotAccepted:

@@ -22,6 +22,7 @@ class World:
     def __init__(self, motions=(), observations=()):
         self.motions, self.observations = list(motions), list(observations)
         self.goals, self.frames, self.indices, self.placed = [], [], [], []
+        self.placing = []           # what place() answers, in turn (then True)
 
     def execute(self, goal, turn_index):
         self.goals.append(tuple(goal))
@@ -36,6 +37,7 @@ class World:
 
     def place(self, pose):
         self.placed.append((len(self.goals), pose))
+        return self.placing.pop(0) if self.placing else True
 
     def perceive(self, frame):
         self.frames.append(frame)
@@ -157,3 +159,28 @@ def test_without_a_place_callable_a_retry_only_sends_again():
     world = World(motions=[NoResult()])
     loop = TurnLoop(CuriosityAgent(CONFIG, 2), 2, world.execute, world.perceive, pose='centre')
     assert loop.turn().status == STATUS_OK and world.placed == [] and len(world.goals) == 2
+
+
+def test_no_goal_goes_to_a_robot_that_could_not_be_placed():
+    # The bridge is gone after the first try: placing fails, so no goal is sent until it works.
+    world = World(motions=[NoResult()])
+    world.placing = [False, False, True]
+    loop = TurnLoop(CuriosityAgent(CONFIG, 2), 2, world.execute, world.perceive, retries=3,
+                    place=world.place, pose='centre')
+    record = loop.turn()
+    assert record.status == STATUS_OK and len(world.goals) == 2
+    assert world.placed == [(1, 'centre')] * 3
+    # A robot that cannot be placed at all (None) gets the goal anyway.
+    world = World(motions=[NoResult()])
+    world.placing = [None]
+    loop = TurnLoop(CuriosityAgent(CONFIG, 2), 2, world.execute, world.perceive,
+                    place=world.place, pose='centre')
+    assert loop.turn().status == STATUS_OK and len(world.goals) == 2
+    # Never placed: the turn times out as goals not accepted.
+    world = World(motions=[NoResult()])
+    world.placing = [False] * 3
+    loop = TurnLoop(CuriosityAgent(CONFIG, 2), 2, world.execute, world.perceive, retries=1,
+                    place=world.place, pose='centre')
+    record = loop.turn()
+    assert record.status == STATUS_MOTION_TIMEOUT and len(world.goals) == 1
+    assert '1 goals not accepted' in record.status_message
