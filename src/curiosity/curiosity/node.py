@@ -47,7 +47,8 @@ from curiosity_common.topics import (CAMERA_FRAME_ID, EXECUTE_MOTION_ACTION, FRA
                                      TREE_TOPIC, TREE_UPDATE_TOPIC, TURN_TOPIC)
 from curiosity_common.tree_updates import is_snapshot_turn
 from curiosity_core.agent import CuriosityAgent, warm_up
-from curiosity_core.turn_loop import NoAnswer, NoResult, NotAccepted, TurnFailed, TurnLoop
+from curiosity_core.turn_loop import (NoAnswer, NoResult, NotAccepted, Rejected, TurnFailed,
+                                      TurnLoop)
 from curiosity_msgs.action import ExecuteMotion, Recentre
 from curiosity_msgs.msg import (InterestTree, InterestTreeUpdate, MotorCommand, Observation,
                                 RobotPose, RunInfo, Turn)
@@ -407,7 +408,7 @@ class CuriosityNode(Node):
             raise NotAccepted()
         handle = sent.result()
         if not handle.accepted:
-            raise TurnFailed(Turn.STATUS_MOTION_FAILED, 'the bridge rejected the goal')
+            raise Rejected()
         result = handle.get_result_async()
         if not self._wait(result, self.action_timeout):
             handle.cancel_goal_async()

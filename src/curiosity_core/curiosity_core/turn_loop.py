@@ -7,13 +7,14 @@ One action/perception turn of the IAC loop, with the world injected: no ROS here
 
 `execute(goal, turn_index)` moves the robot and returns its motion result (anything with
 `frame`, `frame_index` and `final_pose`; the node passes the ExecuteMotion result through). It
-raises NotAccepted when the bridge did not accept the goal in time, NoResult when the result did
-not come in time (after cancelling the goal), or TurnFailed for a rejection or an error (with the
-motion's result, when one came). `perceive(frame)` returns the observation (anything with
-`sensory_vector`, `object_present`, `encoder_name`), raises NoAnswer on a time-out or TurnFailed
-on an error. A time-out is tried again `retries` times; then the turn is marked failed with the
-status of what ran out and the loop goes on. A malformed observation is
-STATUS_INVALID_OBSERVATION and never reaches the models.
+raises NotAccepted when the bridge did not accept the goal in time, Rejected when it rejected it,
+NoResult when the result did not come in time (after cancelling the goal), or TurnFailed for an
+error (with the motion's result, when one came). A rejected goal is tried again too (after
+placing the robot, which waits while the bridge is busy). `perceive(frame)` returns the
+observation (anything with `sensory_vector`, `object_present`, `encoder_name`), raises NoAnswer
+on a time-out or TurnFailed on an error. A time-out is tried again `retries` times; then the
+turn is marked failed with the status of what ran out and the loop goes on. A malformed
+observation is STATUS_INVALID_OBSERVATION and never reaches the models.
 
 The loop keeps the robot's pose between turns (`pose`: where the run's robot stands, as the last
 motion result said). Before a motion is tried again, `place(pose)` puts the robot back there:
@@ -27,8 +28,9 @@ not sent: that try counts as a goal not accepted, and the next try places again.
 from dataclasses import dataclass
 import time
 
-from curiosity_common.status import (STATUS_INVALID_OBSERVATION, STATUS_MOTION_TIMEOUT,
-                                     STATUS_OK, STATUS_PERCEPTION_TIMEOUT)
+from curiosity_common.status import (STATUS_INVALID_OBSERVATION, STATUS_MOTION_FAILED,
+                                     STATUS_MOTION_TIMEOUT, STATUS_OK,
+                                     STATUS_PERCEPTION_TIMEOUT)
 from curiosity_core.agent import InvalidObservation
 
 
@@ -42,6 +44,10 @@ class TurnFailed(Exception):
 
 class NotAccepted(Exception):
     """The motion goal was not accepted within the time allowed for an answer."""
+
+
+class Rejected(NotAccepted):
+    """The bridge rejected the goal: busy with another (a try it still runs), or refused it."""
 
 
 class NoResult(Exception):
@@ -138,7 +144,7 @@ class TurnLoop:
 
     def execute(self, goal, turn_index=None):
         """Run the motion of goal, again after a time-out; TurnFailed when every try fails."""
-        tries, unaccepted = self.retries + 1, 0
+        tries, unaccepted, rejected = self.retries + 1, 0, 0
         for attempt in range(tries):
             if attempt and self._place is not None and self.pose is not None:
                 if self._place(self.pose) is False:
@@ -146,10 +152,18 @@ class TurnLoop:
                     continue
             try:
                 return self._execute(goal, turn_index)
+            except Rejected:
+                # Tried again: a bridge still busy with this turn's first try (timed out on
+                # a slow machine) rejects, and every turn after it would fail at once.
+                rejected += 1
             except NotAccepted:
                 unaccepted += 1
             except NoResult:
                 pass
+        if rejected == tries:
+            raise TurnFailed(STATUS_MOTION_FAILED, f'the bridge rejected the goal ({tries} '
+                             "tries; the bridge's log says why)")
+        unaccepted += rejected
         # Say which wait ran out: the goal's acceptance (service time-out) or its result.
         if unaccepted == tries:
             reason = f'the bridge did not accept the goal within {self.service_timeout_s:g} s'

@@ -8,7 +8,8 @@ from curiosity_common.status import (STATUS_INVALID_OBSERVATION, STATUS_MOTION_F
                                      STATUS_PERCEPTION_FAILED, STATUS_PERCEPTION_TIMEOUT)
 from curiosity_core.agent import CuriosityAgent
 from curiosity_core.presets import preset_config
-from curiosity_core.turn_loop import NoAnswer, NoResult, NotAccepted, TurnFailed, TurnLoop
+from curiosity_core.turn_loop import (NoAnswer, NoResult, NotAccepted, Rejected, TurnFailed,
+                                      TurnLoop)
 import numpy as np
 import pytest
 
@@ -184,3 +185,14 @@ def test_no_goal_goes_to_a_robot_that_could_not_be_placed():
     record = loop.turn()
     assert record.status == STATUS_MOTION_TIMEOUT and len(world.goals) == 1
     assert '1 goals not accepted' in record.status_message
+
+
+def test_a_rejected_goal_is_tried_again_after_placing_and_fails_the_turn_if_always_rejected():
+    world = World(motions=[Rejected(), 'ok'])
+    loop = TurnLoop(CuriosityAgent(CONFIG, 2), 2, world.execute, world.perceive,
+                    place=world.place, pose='centre')
+    assert loop.turn().status == STATUS_OK and world.placed == [(1, 'centre')]
+    record = _loop(World(motions=[Rejected(), Rejected()])).turn()
+    assert record.status == STATUS_MOTION_FAILED
+    assert record.status_message == ("the bridge rejected the goal (2 tries; the bridge's log "
+                                     'says why)')
