@@ -164,9 +164,15 @@ def stop_processes(procs, first=signal.SIGINT, timeout=STOP_TIMEOUT_S):
 
 
 def run_local(runs, turns, jobs, domain_base, tracker, extra=()):
-    """Run the runs, `jobs` at once, slot k on ROS_DOMAIN_ID domain_base + k."""
-    queue, active = list(runs), {}          # slot -> (run, Popen, log file, start)
-    with _Signals() as signals:
+    """
+    Run the runs, `jobs` at once, each on the lowest ROS_DOMAIN_ID from domain_base held free.
+
+    A run holds its domain's host_slot lock while it goes, as a Dask task does, so two sweeps on
+    one host (two `make test` side by side) never put two runs on one domain.
+    """
+    queue, active = list(runs), {}          # slot -> (run, Popen, log file, start, lease)
+    leases = contextlib.ExitStack()
+    with _Signals() as signals, leases:
         try:
             while queue or active:
                 if signals.count:
@@ -175,7 +181,9 @@ def run_local(runs, turns, jobs, domain_base, tracker, extra=()):
                     if not queue:
                         break
                     run = queue.pop(0)
-                    domain = domain_base + slot
+                    lease = contextlib.ExitStack()
+                    domain = lease.enter_context(host_slot(domain_base))
+                    leases.callback(lease.close)    # released at the end whatever happens
                     run.folder.mkdir(parents=True, exist_ok=True)
                     argv = experiment_argv(run, turns, domain, extra=extra)
                     log = open(run.folder / LOG_FILE, 'wb')
@@ -187,18 +195,19 @@ def run_local(runs, turns, jobs, domain_base, tracker, extra=()):
                                             stdin=subprocess.DEVNULL, start_new_session=True,
                                             env=dict(os.environ, ROS_DOMAIN_ID=str(domain),
                                                      **LOCAL_ENV))
-                    active[slot] = (run, proc, log, time.monotonic())
+                    active[slot] = (run, proc, log, time.monotonic(), (lease, domain))
                     tracker.start(run.label)
                     tracker.show(force=True)
-                for slot, (run, proc, log, start) in list(active.items()):
+                for slot, (run, proc, log, start, (lease, domain)) in list(active.items()):
                     code = proc.poll()
                     if code is None:
                         continue
                     log.close()
+                    lease.close()
                     del active[slot]
                     seconds = time.monotonic() - start
                     ok = code == 0 and done(run)
-                    details = {'exit_code': code, 'domain_id': domain_base + slot}
+                    details = {'exit_code': code, 'domain_id': domain}
                     if not ok:
                         details['set_aside'] = str(_failed(run, tracker, f'exit code {code}'
                                                            + ('' if code else ', no report')))
@@ -206,11 +215,11 @@ def run_local(runs, turns, jobs, domain_base, tracker, extra=()):
                 tracker.show()
                 time.sleep(POLL_S)
         except Interrupted:
-            procs = [proc for _, proc, _, _ in active.values()]
+            procs = [proc for _, proc, _, _, _ in active.values()]
             print(f'sweep: stopping {len(procs)} run(s): pids '
                   + ', '.join(str(p.pid) for p in procs), file=sys.stderr, flush=True)
             stop_processes(procs, signal.SIGTERM if signals.count > 1 else signal.SIGINT)
-            for run, proc, log, _ in active.values():
+            for run, proc, log, _, _ in active.values():
                 log.close()
                 _failed(run, tracker, 'interrupted')
             raise
