@@ -5,9 +5,10 @@
 # bootstrap built on a ROS 2 Jazzy install (CURIOSITY_ROS=system), the overlay's setup sources
 # that install too.
 #
-# DDS discovery stays on localhost by default (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST,
-# ROS_STATIC_PEERS=127.0.0.1). To reach a robot or nodes on another host, widen it on purpose:
-#   CURIOSITY_KEEP_DISCOVERY=1 ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET source ros2_ws/setup.bash
+# DDS discovery stays on localhost unless you set it (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST,
+# ROS_STATIC_PEERS=127.0.0.1). What you set is kept, exported before or after a first source, or
+# given on the line (`ROS_STATIC_PEERS=10.0.0.2 source ros2_ws/setup.bash` keeps it after the
+# source). Two or more hosts: docs/two_hosts.md.
 
 _cc_ws="$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")" && pwd)"
 _cc_root="$(dirname "$_cc_ws")"
@@ -58,12 +59,37 @@ if [ "${COLCON_DEFAULTS_FILE:-}" = "$_cc_ws/colcon_defaults.yaml" ]; then
 fi
 export RMW_IMPLEMENTATION="${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
 export ROS_DISTRO="${ROS_DISTRO:-jazzy}"
-if [ "${CURIOSITY_KEEP_DISCOVERY:-0}" != 1 ]; then
-  export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-  export ROS_STATIC_PEERS=127.0.0.1
+# A setting given on the source line (`ROS_STATIC_PEERS=... source setup.bash`) would be undone
+# when the source ends; exported again from here it stays.
+for _cc_var in ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE ROS_STATIC_PEERS ROS_DISCOVERY_SERVER \
+    ROS_SUPER_CLIENT FASTDDS_BUILTIN_TRANSPORTS FASTRTPS_DEFAULT_PROFILES_FILE; do
+  if [ -n "${!_cc_var+x}" ]; then
+    _cc_val="${!_cc_var}"; unset "$_cc_var"; export "$_cc_var=$_cc_val"
+  fi
+done
+# Discovery: this host only in a shell that has no setting of its own; a setting is kept (so a
+# second source never undoes what was exported after the first).
+if [ "${CURIOSITY_KEEP_DISCOVERY:-0}" != 1 ] && [ -z "${ROS_AUTOMATIC_DISCOVERY_RANGE+x}" ] \
+    && [ -z "${ROS_STATIC_PEERS+x}" ] && [ -z "${ROS_DISCOVERY_SERVER:-}" ]; then
+  export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_STATIC_PEERS=127.0.0.1
+elif [ "${ROS_AUTOMATIC_DISCOVERY_RANGE:-SUBNET}" != LOCALHOST ] \
+    || [ -n "${ROS_DISCOVERY_SERVER:-}" ] \
+    || [ -n "$(printf '%s' "${ROS_STATIC_PEERS:-}" | tr ';' '\n' | grep -vE '^(127\.|localhost$|$)')" ]; then
+  echo "ros2_ws/setup.bash: discovery reaches beyond this host, as your shell sets it:" \
+    "ROS_AUTOMATIC_DISCOVERY_RANGE=${ROS_AUTOMATIC_DISCOVERY_RANGE-<unset, so SUBNET>}" \
+    "ROS_STATIC_PEERS=${ROS_STATIC_PEERS-<unset>}" \
+    "${ROS_DISCOVERY_SERVER:+ROS_DISCOVERY_SERVER=$ROS_DISCOVERY_SERVER}" \
+    "(docs/two_hosts.md; unset them and source again for this host only)" >&2
 fi
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-0}"
-# Faster discovery announcements (see the file); a user's own profile wins.
-export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$_cc_ws/fastdds_profile.xml}"
+# Our Fast DDS profile (LARGE_DATA transports, faster announcements: see the file), or with a
+# discovery server its UDP variant; a user's own profile wins. Sourcing again after setting or
+# unsetting ROS_DISCOVERY_SERVER switches between the two.
+_cc_profile="$_cc_ws/fastdds_profile.xml"
+[ -n "${ROS_DISCOVERY_SERVER:-}" ] && _cc_profile="$_cc_ws/fastdds_profile_discovery_server.xml"
+case "${FASTRTPS_DEFAULT_PROFILES_FILE:-}" in
+  ""|"$_cc_ws/fastdds_profile.xml"|"$_cc_ws/fastdds_profile_discovery_server.xml")
+    export FASTRTPS_DEFAULT_PROFILES_FILE="$_cc_profile" ;;
+esac
 
-unset _cc_ws _cc_root _cc_nounset
+unset _cc_ws _cc_root _cc_nounset _cc_var _cc_val _cc_profile

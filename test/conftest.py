@@ -4,6 +4,7 @@
 import importlib.util
 import os
 import pathlib
+import sys
 
 import pytest
 
@@ -29,21 +30,35 @@ def _domain_id():
 DOMAIN_ID = _domain_id()
 
 
+def bench_module(name):
+    """Load bench/<name>.py as a module."""
+    # From its file, not by putting bench/ on sys.path: there bench/perception.py would shadow
+    # the perception package for every test collected after it.
+    spec = importlib.util.spec_from_file_location(f'bench_{name}', ROOT / 'bench' / f'{name}.py')
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
 @pytest.fixture(scope='session', autouse=True)
 def _localhost_dds():
     """Pin every process of the test session to localhost discovery and its own domain."""
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     os.environ['ROS_STATIC_PEERS'] = '127.0.0.1'
     os.environ['ROS_DOMAIN_ID'] = str(DOMAIN_ID)
+    from curiosity_common.discovery import WIDE_SETTINGS
+    for name in WIDE_SETTINGS:      # a user's multi-host settings would reach past this host
+        os.environ.pop(name, None)
     yield
 
 
 @pytest.fixture
 def ros_env():
     """Environment for a child process: the current one with the test's DDS settings."""
-    env = dict(os.environ)
-    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', ROS_STATIC_PEERS='127.0.0.1',
-               ROS_DOMAIN_ID=str(DOMAIN_ID), PYTHONUNBUFFERED='1')
+    from curiosity_common.discovery import this_host_only
+    env = this_host_only(os.environ, DOMAIN_ID)
+    env['PYTHONUNBUFFERED'] = '1'
     return env
 
 

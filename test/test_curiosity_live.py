@@ -49,7 +49,10 @@ def test_live_loop_then_replay(ros_env, tmp_path):
              '-p', f'turns:={TURNS}', '-p', 'action_timeout_s:=4.0',
              '-p', 'service_timeout_s:=1.0', '-p', 'retries:=0'],
             env=ros_env, stdout=live_log.open('w'), stderr=subprocess.STDOUT))
-        assert _wait_for(live_log, rf'{TURNS} turns done \(3 failed\)', 40), live_log.read_text()
+        # A condition, not a time: 40 s ran out on a busy machine (two make tests beside a
+        # benchmark) while `ros2 run` was still importing.
+        assert _wait_for(live_log, rf'{TURNS} turns done \(3 failed\)', 180), \
+            live_log.read_text()
         # It exits by itself after its turns (no signal while Python finalises: exit -2).
         live_codes = [procs[1].wait(timeout=60)]
         peer_codes = _stop(procs[:1])

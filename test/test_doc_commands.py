@@ -31,6 +31,11 @@ ARENA_RUN = ('test/test_experiment_runner.py::test_the_arena_a_run_asked_for_rea
 WORKSPACE = 'test/test_workspace.py'
 FAULTS = ('test/test_faults.py::test_the_quick_fault_suite_tries_every_kind_handles_each_'
           'cleanly_and_loses_nothing')
+TWO_HOSTS = ('test/test_two_hosts.py::test_a_run_across_two_hosts_records_the_one_host_runs_'
+             'turns (these settings, on two network namespaces)')
+TWO_HOSTS_BENCH = 'not run in make test: bench/two_hosts.py runs it on two namespaces'
+TWO_HOSTS_BENCH_RUN = ('not run: a benchmark (minutes, root, nft); its figures are in '
+                       'docs/two_hosts.md, and its clean static-peers case is ' + TWO_HOSTS)
 NEEDS_ROS = 'not run: needs a ROS 2 Jazzy install (/opt/ros/jazzy), which this machine has not'
 LONG = 'not run: hours of CPU on these 2 cores; the same command with fewer runs or turns is '
 
@@ -138,9 +143,26 @@ CHECKS = {
         'src/curiosity_bringup/test/test_sweep_dask.py (a local scheduler)',
     'python bench/sweep_equivalence.py --turns 30 --seeds 0-1 --arenas paper_arena,close_pair':
         'not run: a benchmark (minutes); its figures are in docs/sweep.md',
+    # docs/two_hosts.md
+    'export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_STATIC_PEERS=192.168.1.30': TWO_HOSTS,
+    'export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_STATIC_PEERS=192.168.1.20': TWO_HOSTS,
+    'export ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET': TWO_HOSTS_BENCH + ' (--setups subnet)',
+    'unset ROS_STATIC_PEERS': WORKSPACE,
+    'export ROS_DISCOVERY_SERVER=192.168.1.30:11811':
+        TWO_HOSTS_BENCH + ' (--setups discovery_server)',
+    'bash ros2_ws/discovery_server.sh 192.168.1.30':
+        'test/test_two_hosts.py::test_the_discovery_server_script_starts_a_server',
+    'ros2 run curiosity curiosity':
+        'test/test_workspace.py::test_curiosity_without_its_peers_says_which_domain_it_waits_on',
+    'ros2 topic echo /cozmo/pose --once':
+        'not run: needs the other host; `ros2 topic echo ... --once` is run by ' + BY_HAND,
+    'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
+    'clean,loss1,loss5 --repeats 3': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
+    'outage5,outage30,restart': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups discovery_server --conditions '
+    'clean,loss1,loss5,outage5': TWO_HOSTS_BENCH_RUN,
     # docs/workspace.md
-    'CURIOSITY_KEEP_DISCOVERY=1 ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET source ros2_ws/setup.bash':
-        WORKSPACE,
     'python test/turn_digest.py bags/<its run> > test/reference/experiment2_s0_300.json':
         'test/test_reference_run.py (the digest it compares with)',
     'cd ros2_ws': WORKSPACE,

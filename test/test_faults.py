@@ -10,27 +10,16 @@ turns, never for a fixed time; it runs on this session's DDS domain (and the run
 of the experiment runner's range).
 """
 
-import importlib.util
 import json
 import pathlib
 import re
 import subprocess
 import sys
 
-from conftest import DOMAIN_ID, ROOT
+from conftest import bench_module, DOMAIN_ID, ROOT
 
 
-def _bench_module(name):
-    # Loaded from its file, not by putting bench/ on sys.path: there bench/perception.py would
-    # shadow the perception package for every test collected after this one.
-    spec = importlib.util.spec_from_file_location(f'bench_{name}', ROOT / 'bench' / f'{name}.py')
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
-faults = _bench_module('faults')
+faults = bench_module('faults')
 
 
 def test_the_quick_fault_suite_tries_every_kind_handles_each_cleanly_and_loses_nothing(

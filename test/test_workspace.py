@@ -113,13 +113,44 @@ def _fresh_shell(script, **env):
                           timeout=30, cwd=ROOT)
 
 
+def _env_of(out):
+    return dict(line.split('=', 1) for line in out.stdout.splitlines() if '=' in line)
+
+
 def test_setup_bash_keeps_discovery_on_this_host():
-    out = _fresh_shell('source ros2_ws/setup.bash && env', ROS_AUTOMATIC_DISCOVERY_RANGE='SUBNET')
-    env = dict(line.split('=', 1) for line in out.stdout.splitlines() if '=' in line)
+    out = _fresh_shell('source ros2_ws/setup.bash && env')
+    env = _env_of(out)
     assert env['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST'
     assert env['ROS_STATIC_PEERS'] == '127.0.0.1'
     assert str(ROOT / '.venv') in env['AMENT_PREFIX_PATH'].split(':')
     assert env['VIRTUAL_ENV'] == str(ROOT / '.venv')
+    assert out.stderr == ''
+
+
+def test_setup_bash_keeps_the_users_discovery_settings():
+    # Exported in a fresh shell, or after a first source and then sourced again: kept, and said.
+    fresh = _fresh_shell('source ros2_ws/setup.bash && env',
+                         ROS_AUTOMATIC_DISCOVERY_RANGE='SUBNET')
+    assert _env_of(fresh)['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'SUBNET'
+    assert 'ROS_STATIC_PEERS' not in _env_of(fresh)
+    assert 'discovery reaches beyond this host' in fresh.stderr
+    again = _fresh_shell('source ros2_ws/setup.bash && export ROS_AUTOMATIC_DISCOVERY_RANGE='
+                         'LOCALHOST ROS_STATIC_PEERS="10.0.0.2;10.0.0.3" && source '
+                         'ros2_ws/setup.bash && env')
+    env = _env_of(again)
+    assert (env['ROS_AUTOMATIC_DISCOVERY_RANGE'], env['ROS_STATIC_PEERS']) == (
+        'LOCALHOST', '10.0.0.2;10.0.0.3')
+    assert 'ROS_STATIC_PEERS=10.0.0.2;10.0.0.3' in again.stderr
+
+
+def test_setup_bash_keeps_a_setting_given_on_the_source_line():
+    # `VAR=value source file` is undone by bash when the source ends, unless re-exported.
+    out = _fresh_shell('source ros2_ws/setup.bash && ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET '
+                       'ROS_STATIC_PEERS=10.0.0.2 ROS_DOMAIN_ID=7 source ros2_ws/setup.bash '
+                       '&& env')
+    env = _env_of(out)
+    assert (env['ROS_AUTOMATIC_DISCOVERY_RANGE'], env['ROS_STATIC_PEERS'],
+            env['ROS_DOMAIN_ID']) == ('SUBNET', '10.0.0.2', '7')
 
 
 def test_setup_bash_widens_discovery_only_on_purpose():
@@ -225,10 +256,11 @@ def test_curiosity_without_its_peers_says_which_domain_it_waits_on(ros_env, tmp_
                                 cwd=tmp_path)
     try:
         domain = ros_env['ROS_DOMAIN_ID']
-        assert _wait_for(log, rf'waiting for the bridge action /cozmo/execute_motion on '
-                              rf'ROS_DOMAIN_ID {domain} \(discovery range LOCALHOST\): is that '
-                              r'node started, in a shell with the same ROS_DOMAIN_ID\?', 60), \
-            log.read_text()
+        assert _wait_for(log, rf'waiting for the bridge action /cozmo/execute_motion '
+                              rf'\(ROS_DOMAIN_ID {domain}, discovery range LOCALHOST, static '
+                              r'peers 127.0.0.1\): is that node started, in a shell with the '
+                              r'same ROS_DOMAIN_ID on this host \(a node on another host needs '
+                              r'ROS_STATIC_PEERS or SUBNET\)\?', 60), log.read_text()
     finally:
         assert stop_processes([proc]) == [0], log.read_text()
 

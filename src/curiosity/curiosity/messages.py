@@ -44,5 +44,7 @@ def turn_message(record, stamp):
         turn.executed = record.motion.executed
         turn.capture_pose = record.motion.capture_pose
         turn.frame_index = record.motion.frame_index
+    else:
+        turn.frame_index = Turn.NO_FRAME    # 0 would be a real frame's index (turn 0's)
     turn.header.stamp = stamp
     return turn

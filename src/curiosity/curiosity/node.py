@@ -29,18 +29,19 @@ completes, so callbacks (the pose, action and service responses) are never block
 
 import gc
 import json
-import os
 import threading
 import time
 
 from curiosity.messages import tree_message, tree_update_message, turn_message
 from curiosity.parameters import agent_config, agent_specs, declare
+from curiosity_common.discovery import discovery_settings, what_to_check
 from curiosity_common.ros.action_client import ActionClient
 from curiosity_common.ros.node_main import run_node
 from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.ros.qos import (RUN_INFO_QOS, TREE_PUBLISHER_QOS, TURN_DATA_QOS,
                                       TURN_PUBLISHER_QOS)
 from curiosity_common.run_id import check_run_id, make_run_id
+from curiosity_common.slow_turns import SlowTurns
 from curiosity_common.topics import (CAMERA_FRAME_ID, EXECUTE_MOTION_ACTION, FRAME_TOPIC,
                                      OBSERVATION_TOPIC, PERCEIVE_SERVICE, POSE_TOPIC,
                                      RECENTRE_ACTION, RUN_INFO_TOPIC, SET_POSE_SERVICE,
@@ -169,6 +170,10 @@ class CuriosityNode(Node):
         self.get_logger().info(
             f'will run {self.turns}{more} turns and exit' if self.turns else
             'will run until stopped (turns 0): Ctrl-C ends the run')
+        self._slow_turns = SlowTurns()
+        self._published = 0
+        self._bridge_gids, self.restarts, self._restart_note = None, 0, ''
+        self._turn_index = -1
         self._thread = threading.Thread(target=self._run, name='curiosity-loop', daemon=True)
         self._thread.start()
 
@@ -253,7 +258,8 @@ class CuriosityNode(Node):
     def finish(self):
         """Return a one-line account of the run, for the shutdown line."""
         self.drain(None)
-        return f'{self.agent.turns} turns, {self.loop.failed} failed'
+        # Turns published, not proposed: a turn still in flight at Ctrl-C is in no bag.
+        return f'{self._published} turns, {self.loop.failed} failed'
 
     def destroy_node(self):
         """Release the action client before the node."""
@@ -293,11 +299,10 @@ class CuriosityNode(Node):
                 if self._stop.wait(0.5):
                     return False
                 if waited % 10.0 == 0.0:
-                    scope = os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE') or 'default'
                     self.get_logger().info(
-                        f'waiting for {what} on ROS_DOMAIN_ID {self.context.get_domain_id()} '
-                        f'(discovery range {scope}): is that node started, in a shell with '
-                        'the same ROS_DOMAIN_ID?')
+                        f'waiting for {what} '
+                        f'({discovery_settings(self.context.get_domain_id())}): '
+                        f'{what_to_check()}')
                 waited += 0.5
         self.get_logger().info(f'{EXECUTE_MOTION_ACTION} and {PERCEIVE_SERVICE} are up'
                                + (f', {TURN_TOPIC} has {wanted} subscribers' if wanted else '')
@@ -316,6 +321,9 @@ class CuriosityNode(Node):
                 if record is not None:
                     self._publish(record, last=done + 1 == self.turns)
                     self._log_turn(done + 1, record)
+                    slow = self._slow_turns.check(record)
+                    if slow:
+                        self.get_logger().warning(slow)
                 done += 1
             if not self._stop.is_set():
                 self.get_logger().info(
@@ -360,7 +368,10 @@ class CuriosityNode(Node):
 
     def _place(self, pose):
         """Place the robot for the turn loop: True placed, False not now (no goal), None never."""
-        return {PLACED: True, NOT_NOW: False, CANNOT: None}[self._place_robot(pose)[0]]
+        placed = {PLACED: True, NOT_NOW: False, CANNOT: None}[self._place_robot(pose)[0]]
+        if placed:
+            self._check_bridge(self._turn_index)    # placed by a new bridge: say so
+        return placed
 
     def _place_robot(self, pose):
         """Put the robot at pose (/cozmo/set_pose); return (PLACED, NOT_NOW or CANNOT, why)."""
@@ -397,7 +408,32 @@ class CuriosityNode(Node):
         self.get_logger().warning(why)
         return state, why
 
+    def _bridge_restarted(self):
+        """Return True once when the bridge's pose publisher is not the one of the last turn."""
+        gids = {bytes(info.endpoint_gid) for info in self.get_publishers_info_by_topic(
+            POSE_TOPIC)}
+        if not gids:
+            return False        # no bridge now: the goal's wait and retries handle that
+        known, self._bridge_gids = self._bridge_gids, gids
+        return known is not None and not gids & known
+
+    def _check_bridge(self, turn_index):
+        """Return True (and say it, and note it for the turn) when the bridge restarted."""
+        if not self._bridge_restarted():
+            return False
+        self.restarts += 1
+        self._restart_note = (f'the bridge restarted before this turn (a new {POSE_TOPIC} '
+                              f'publisher; restart {self.restarts} of this run)')
+        self.get_logger().warning(f'turn {turn_index}: {self._restart_note}')
+        return True
+
     def _execute_once(self, goal, turn_index):
+        self._turn_index = turn_index
+        if self._check_bridge(turn_index):
+            # A new bridge starts its robot at the centre: the turn must start where the run's
+            # robot stood, as after a crash (retries place it too).
+            if self.loop.pose is not None and self._place(self.loop.pose) is False:
+                raise NotAccepted()
         request = ExecuteMotion.Goal(command=MotorCommand(rotation_deg=float(goal[0]),
                                                           distance_mm=float(goal[1])),
                                      return_to_centre=self.return_to_centre,
@@ -431,6 +467,11 @@ class CuriosityNode(Node):
         return response.observation
 
     def _publish(self, record, last=False):
+        # The turn carries what happened before it (recorded, so the report can say it).
+        note, self._restart_note = self._restart_note, ''
+        if note:
+            record.status_message = (f'{record.status_message}; {note}'
+                                     if record.status_message else note)
         if record.status != Turn.STATUS_OK:
             self.get_logger().warning(f'turn {record.index} failed: {record.status_message} '
                                       f'({self.loop.failed} failed so far)')
@@ -447,6 +488,7 @@ class CuriosityNode(Node):
             observation.frame_index = observation.frame_index or record.motion.frame_index
             self._observation_publisher.publish(observation)
         self._turn_publisher.publish(turn)
+        self._published += 1
         mark, self._tree_mark = self._tree_mark, self.agent.tree_mark()
         self._update_publisher.publish(tree_update_message(self.agent, mark, record.index,
                                                            turn.header.stamp))

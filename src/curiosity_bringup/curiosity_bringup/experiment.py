@@ -26,6 +26,7 @@ import time
 from curiosity_bringup.experiment_plan import (Checkpoints, commands, default_domain_id,
                                                DOMAIN_BASE, DOMAIN_SPAN, make_plan,
                                                parse_overrides, RECORDERS, unique_run_id)
+from curiosity_common.discovery import LOCAL_SETTINGS, this_host_only, WIDE_SETTINGS
 from curiosity_common.status import STATUS_OK
 from curiosity_common.topics import EVALUATE_SERVICE, TURN_TOPIC
 from curiosity_core.presets import PAPER_PRESET_NAMES, PRESET_NAMES
@@ -219,11 +220,11 @@ class Runner:
         self.domain_id = domain_id
         self.interrupts = 0
         self.processes = None
-        self.env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id),
-                        ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-                        ROS_STATIC_PEERS='127.0.0.1', PYTHONUNBUFFERED='1')
-        os.environ.update({k: self.env[k] for k in (
-            'ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE', 'ROS_STATIC_PEERS')})
+        # Every run stays on this host, whatever discovery the user's shell was set up for.
+        self.env = dict(this_host_only(os.environ, domain_id), PYTHONUNBUFFERED='1')
+        for name in WIDE_SETTINGS:
+            os.environ.pop(name, None)
+        os.environ.update({k: self.env[k] for k in ('ROS_DOMAIN_ID', *LOCAL_SETTINGS)})
         for signum in (signal.SIGINT, signal.SIGTERM):
             signal.signal(signum, self._on_signal)
         import rclpy

@@ -6,6 +6,7 @@ import pathlib
 import re
 
 from curiosity_common import motor, status
+from curiosity_common.discovery import discovery_settings, what_to_check
 from curiosity_common.ground_truth import MIN_AREA_FRACTION, NONE, object_in_view
 from curiosity_common.nothing_seen import is_nothing_seen, nothing_seen_vector
 from curiosity_common.run_id import check_run_id, make_run_id
@@ -65,3 +66,35 @@ def test_nothing_seen_vector_and_its_test():
 def test_motor_bounds_are_the_papers():
     assert motor.MOTOR_LOW == (-180.0, -80.0) and motor.MOTOR_HIGH == (180.0, 80.0)
     assert motor.AXIS_NAMES == ('rotation_deg', 'distance_mm')
+
+
+def test_discovery_settings_name_domain_range_peers_and_server():
+    env = {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'ROS_STATIC_PEERS': '10.0.0.2;10.0.0.3'}
+    assert discovery_settings(7, env) == ('ROS_DOMAIN_ID 7, discovery range LOCALHOST, static '
+                                          'peers 10.0.0.2, 10.0.0.3')
+    assert 'can both hosts reach each other' in what_to_check(env)
+    assert discovery_settings(0, {'ROS_DISCOVERY_SERVER': '10.0.0.9:11811'}) == (
+        'ROS_DOMAIN_ID 0, discovery range unset (SUBNET), no static peers, discovery server '
+        '10.0.0.9:11811')
+    local = {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'ROS_STATIC_PEERS': '127.0.0.1'}
+    assert 'needs ROS_STATIC_PEERS or SUBNET' in what_to_check(local)
+    assert 'finds no other' in what_to_check({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'OFF'})
+
+
+def test_a_turn_much_slower_than_the_median_names_the_phase_that_waited():
+    from types import SimpleNamespace
+
+    from curiosity_common.slow_turns import SlowTurns
+
+    def turn(index, motion, status=0):
+        return SimpleNamespace(index=index, status=status, motion_time_s=motion,
+                               perception_time_s=0.02, model_time_s=0.01)
+
+    watch = SlowTurns(factor=5.0, floor_s=1.0, warm_up=5)
+    assert [watch.check(turn(i, 0.05)) for i in range(5)] == [None] * 5     # warming up
+    assert watch.check(turn(5, 0.3)) is None            # slower, but under the floor
+    assert watch.check(turn(6, 9.0, status=2)) is None  # a failed turn has its own warning
+    line = watch.check(turn(7, 3.05))
+    assert line.startswith('turn 7 took 3.08 s, 38x the median 0.08 s of the last 6 turns; '
+                           'it waited in motion (goal sent to result)'), line
+    assert 'perception 0.02 s' in line

@@ -1,6 +1,8 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """run_node's shutdown: no callback outlives the executor into a destroyed node."""
 
+import subprocess
+import sys
 import threading
 import time
 
@@ -39,3 +41,29 @@ def test_shut_down_waits_for_the_callback_in_flight_and_drops_the_queued_ones():
         node.destroy_node()
     finally:
         context.try_shutdown()
+
+
+def test_a_node_whose_destruction_hangs_exits_anyway_and_says_so(tmp_path):
+    # As Fast DDS's TCP transport does now and then: destroy_node() never returns.
+    script = tmp_path / 'hanging.py'
+    script.write_text(
+        'import threading\n'
+        'from rclpy.node import Node\n'
+        'from curiosity_common.ros.node_main import run_node\n'
+        'class Hanging(Node):\n'
+        '    def __init__(self):\n'
+        "        super().__init__('hanging')\n"
+        '        self.done = threading.Event()\n'
+        '        self.done.set()\n'
+        '    def finish(self):\n'
+        "        return '3 turns'\n"
+        '    def destroy_node(self):\n'
+        '        threading.Event().wait()\n'
+        "raise SystemExit(run_node('hanging', Hanging, destroy_timeout_s=1.0))\n")
+    started = time.monotonic()
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert ('hanging: the middleware did not release the node within 1 s (Fast DDS); exiting '
+            'anyway (3 turns)') in out.stderr
+    assert time.monotonic() - started < 50

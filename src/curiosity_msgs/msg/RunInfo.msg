@@ -2,7 +2,7 @@
 # curiosity node started by hand) and latched on /curiosity/run_info, so that a recorder started
 # before or after the run's first turn names and describes the bag the same way.
 
-uint32 MESSAGES_VERSION = 4         # version of curiosity_msgs' interfaces this run was recorded with
+uint32 MESSAGES_VERSION = 5         # version of curiosity_msgs' interfaces this run was recorded with
 
 std_msgs/Header header              # stamp when the run started
 string run_id                       # names the bag folder: <UTC time>_<preset>_s<seed>

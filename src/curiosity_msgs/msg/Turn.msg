@@ -8,6 +8,9 @@ uint8 STATUS_PERCEPTION_FAILED = 3  # perception answered with an error
 uint8 STATUS_PERCEPTION_TIMEOUT = 4 # perception did not answer within the time-out (after retries)
 uint8 STATUS_INVALID_OBSERVATION = 5 # the observation was malformed (NaN, wrong length); not learned from
 
+# frame_index of a turn whose motion gave no result (no frame): no real frame has it.
+uint64 NO_FRAME = 18446744073709551615
+
 std_msgs/Header header              # stamp when the turn completed
 uint32 index                        # turn number, from 0
 uint64 seed                         # the run's seed, repeated on every turn so that a bag stands alone
@@ -17,7 +20,7 @@ bool goal_was_random                # true when epsilon-greedy drew a random lea
 MotorCommand executed               # what the robot reports it did (turns drift by up to 2 deg)
 RobotPose capture_pose              # pose when the frame was captured
 RobotPose final_pose                # pose at the end of the motion (after the return and any recentre); without a motion result, the pose the turn started from
-uint64 frame_index                  # index of the captured frame in the camera stream (pairs with GroundTruth)
+uint64 frame_index                  # index of the captured frame in the camera stream (pairs with GroundTruth); NO_FRAME without one
 
 float32[] predicted_vector          # sensory vector the sensorimotor model (LWLR) predicted for the goal
 float32[] observed_vector           # sensory vector perception returned (-1s = nothing seen)
@@ -35,4 +38,4 @@ float64 perception_time_s           # wall time of the Perceive call
 float64 model_time_s                # wall time of the prediction and both model updates
 
 uint8 status                        # one of the STATUS_ constants above
-string status_message               # human-readable detail of a status other than STATUS_OK
+string status_message               # human-readable detail of a status other than STATUS_OK; also what happened before the turn (the bridge restarted)

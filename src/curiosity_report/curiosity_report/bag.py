@@ -58,6 +58,7 @@ class TurnRecord:
     log_time_s: float           # when the recorder received it
     encoder_name: str = ''
     seed: int = 0
+    status_message: str = ''    # why it failed; on an OK turn, what happened before it
 
 
 @dataclass
@@ -119,7 +120,7 @@ def _turn(msg, log_time_ns):
                     ('motion_time_s', 'perception_time_s', 'model_time_s')),
         status=int(msg.status), stamp_s=_seconds(msg.header.stamp),
         log_time_s=log_time_ns * 1e-9, encoder_name=str(msg.encoder_name),
-        seed=int(msg.seed))
+        seed=int(msg.seed), status_message=str(getattr(msg, 'status_message', '')))
 
 
 def _truth(msg, log_time_ns):

@@ -33,9 +33,11 @@ figures and the page draw (labels, leaves, bounds, view map, rolling shares).
 from dataclasses import dataclass, field
 import math
 import pathlib
+from types import SimpleNamespace
 
 from curiosity_common.ground_truth import NONE, object_in_view
 from curiosity_common.motor import MOTOR_BOUNDS
+from curiosity_common.slow_turns import SlowTurns
 from curiosity_common.status import STATUS_OK
 import numpy as np
 from scipy.spatial import cKDTree
@@ -485,6 +487,48 @@ def missing_turns(indices):
     return gaps
 
 
+def interruptions(turns, most=10):
+    """Return lines naming the run's bridge restarts, stretches of failed turns and stalls."""
+    turns = sorted(turns, key=lambda t: t.index)
+    if not turns:
+        return []
+    start = turns[0].stamp_s
+
+    def when(turn):
+        return f'{turn.stamp_s - start:.1f} s into the run'
+
+    restarts, stretches, stalls = [], [], []
+    watch = SlowTurns()
+    for turn in turns:
+        if 'the bridge restarted' in turn.status_message:
+            restarts.append(f'The bridge restarted before turn {turn.index} ({when(turn)}).')
+        if turn.status != STATUS_OK:
+            if stretches and stretches[-1][-1].index == turn.index - 1:
+                stretches[-1].append(turn)
+            else:
+                stretches.append([turn])
+        motion, perception, model = turn.times
+        slow = watch.check(SimpleNamespace(index=turn.index, status=turn.status,
+                                           motion_time_s=motion, perception_time_s=perception,
+                                           model_time_s=model))
+        if slow:
+            stalls.append(f'A stall: {slow} ({when(turn)}).')
+    lines = restarts[:most]
+    for stretch in stretches[:most]:
+        first, last = stretch[0], stretch[-1]
+        span = (f'Turn {first.index}' if first is last
+                else f'Turns {first.index}-{last.index}')
+        why = first.status_message.split('; the bridge restarted')[0] or 'no message'
+        lines.append(f'{span} failed ({when(first)}): {why}. An outage of the bridge or the '
+                     'link?')
+    lines += stalls[:most]
+    more = max(0, len(restarts) - most) + max(0, len(stretches) - most) + max(
+        0, len(stalls) - most)
+    if more:
+        lines.append(f'... and {more} more restarts, failed stretches or stalls.')
+    return lines
+
+
 def analyse(run, window=ROLLING_WINDOW):
     """Reduce a run (bag.Run) once into the RunAnalysis the table, figures and page share."""
     notes = []
@@ -508,6 +552,7 @@ def analyse(run, window=ROLLING_WINDOW):
         notes.append(f'{count} turns are missing from the bag (indices {shown}'
                      f"{', ...' if len(gaps) > 10 else ''}): a lost or left-out storage file? "
                      'The metrics cover the turns that are there.')
+    notes.extend(interruptions(run.turns))
     if run.turns and not run.truths:
         notes.append('The bag holds no /cozmo/ground_truth (not the simulator?): the metrics '
                      'that need what was in view are n/a.')

@@ -12,7 +12,7 @@ from curiosity_common.ground_truth import NONE
 from curiosity_report import cli, figures, page
 from curiosity_report.bag import read_run, Run, TruthRecord, TurnRecord
 from curiosity_report.cli import main, write_comparison, write_report
-from curiosity_report.metrics import analyse
+from curiosity_report.metrics import analyse, interruptions
 import numpy as np
 import pytest
 from sklearn.metrics import adjusted_mutual_info_score
@@ -279,3 +279,24 @@ def test_a_gap_in_the_turn_indices_is_said(store, tmp_path):
     assert '3 turns are missing from the bag (indices 3-4, 6)' in page.read_text()
     assert 'missing from the bag' not in write_report(
         write_bag(tmp_path / 'whole', store, _messages(), custom_data=_run_info()))[0].read_text()
+
+
+def test_the_report_names_restarts_failed_stretches_and_stalls_with_when():
+    def turn(index, motion=0.05, status=0, message=''):
+        record, _ = _record(index, ('cat',), (0.2,), index)
+        record.times, record.status, record.status_message = (motion, 0.02, 0.01), status, message
+        record.stamp_s = 100.0 + index
+        return record
+
+    timeout = 'the bridge did not accept the goal within 10 s (2 tries)'
+    turns = [turn(i) for i in range(10)]
+    turns += [turn(10, status=2, message=timeout), turn(11, status=2, message=timeout)]
+    turns += [turn(12, message='the bridge restarted before this turn (a new /cozmo/pose '
+                               'publisher; restart 1 of this run)'), turn(13, motion=6.5)]
+    lines = interruptions(turns)
+    assert lines[0] == 'The bridge restarted before turn 12 (12.0 s into the run).'
+    assert lines[1] == (f'Turns 10-11 failed (10.0 s into the run): {timeout}. An outage of the '
+                        'bridge or the link?')
+    assert lines[2].startswith('A stall: turn 13 took 6.53 s') and lines[2].endswith(
+        '(13.0 s into the run).'), lines[2]
+    assert interruptions([turn(i) for i in range(20)]) == []

@@ -19,6 +19,11 @@ A node class may define, each optional:
     drain(executor)  runs after the stop request, while the context is still valid (e.g. the
                      bridge lets a running motion abort and its result go out);
     finish()         returns a one-line account for the shutdown line ('' for none).
+
+Destroying the node hangs for good now and then in Fast DDS 2.14's TCP transport (a
+participant's TCP channel waits on a lock its own thread holds; seen at the end of a run across
+two hosts on a link losing 5 % of its packets). The node's work is over by then (its data were
+acknowledged in drain()): after `destroy_timeout_s` the process says so and exits anyway.
 """
 
 import os
@@ -62,8 +67,16 @@ def shut_down(executor, timeout_s):
     return tracker.wait(timeout_s) if tracker is not None else True
 
 
+def _exit_unless_released(name, released, timeout_s, summary):
+    if not released.wait(timeout_s):
+        print(f'{name}: the middleware did not release the node within {timeout_s:g} s '
+              f'(Fast DDS); exiting anyway' + (f' ({summary})' if summary else ''),
+              file=sys.stderr, flush=True)
+        os._exit(0)
+
+
 def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
-             executor_class=SingleThreadedExecutor, period_s=0.1):
+             executor_class=SingleThreadedExecutor, period_s=0.1, destroy_timeout_s=10.0):
     """Create node_class(), spin it until asked to stop; return the process's exit code."""
     try:
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
@@ -100,10 +113,14 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
             summary = node.finish()
         if executor is not None:
             shut_down(executor, timeout_s=5.0)
+        released = threading.Event()
+        threading.Thread(target=_exit_unless_released, daemon=True, name='destroy-watchdog',
+                         args=(name, released, destroy_timeout_s, summary)).start()
         if node is not None:
             node.destroy_node()
             # The node is destroyed: log through the plain logger, not its rosout publisher.
             rclpy.logging.get_logger(name).info(
                 f'{name} shutting down' + (f' ({summary})' if summary else ''))
         rclpy.try_shutdown()
+        released.set()
     return 0
