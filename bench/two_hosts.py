@@ -85,8 +85,8 @@ def host_env(base, pair, host, setup, transport, profile):
     # The profile setup.bash would export for this setup, unless one is named.
     workspace = HERE.parent / 'ros2_ws'
     env['FASTRTPS_DEFAULT_PROFILES_FILE'] = str(profile or workspace / (
-        'fastdds_profile_discovery_server.xml' if setup == 'discovery_server'
-        else 'fastdds_profile.xml'))
+        'fastdds_profile.xml' if setup == 'discovery_server'
+        else 'fastdds_profile_large_data.xml'))
     return env
 
 
@@ -288,9 +288,13 @@ def print_table(rows, reference_s, args):
           f'{reference_s:.2f} s; transport {args.transport}'
           + (f', profile {args.profile}' if args.profile else ''))
     print('| setup | condition | runs | recorded | failed | equal to one host | loop s (median) '
-          '| x one host |')
-    print('|---|---|---|---|---|---|---|---|')
-    keys = []
+          '| x one host | x clean link |')
+    print('|---|---|---|---|---|---|---|---|---|')
+    keys, clean = [], {}
+    for row in rows:
+        if row['condition'] == 'clean' and row.get('loop_s'):
+            clean.setdefault(row['setup'], []).append(row['loop_s'])
+    clean = {setup: statistics.median(loops) for setup, loops in clean.items()}
     for row in rows:
         if (row['setup'], row['condition']) not in keys:
             keys.append((row['setup'], row['condition']))
@@ -298,16 +302,18 @@ def print_table(rows, reference_s, args):
         group = [r for r in rows if r['setup'] == setup and r['condition'] == name
                  and 'skipped' not in r]
         if not group:
-            print(f'| {setup} | {name} | 0 | skipped | | | | |')
+            print(f'| {setup} | {name} | 0 | skipped | | | | | |')
             continue
         loops = [r['loop_s'] for r in group if r.get('loop_s')]
         median = statistics.median(loops) if loops else None
+        vs_clean = (f'{median / clean[setup]:.2f}' if median and setup in clean
+                    and name != 'clean' else '-')
         print(f'| {setup} | {name} | {len(group)} | '
               f"{'/'.join(str(r['recorded']) for r in group)} | "
               f"{'/'.join(str(r['failed']) for r in group)} | "
               f"{'/'.join(str(r['equal']) for r in group)} | "
               f"{f'{median:.2f}' if median else '-'} | "
-              f"{f'{median / reference_s:.2f}' if median else '-'} |")
+              f"{f'{median / reference_s:.2f}' if median else '-'} | {vs_clean} |")
 
 
 if __name__ == '__main__':

@@ -69,12 +69,14 @@ for _cc_var in ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE ROS_STATIC_PEERS ROS_
 done
 # Discovery: this host only in a shell that has no setting of its own; a setting is kept (so a
 # second source never undoes what was exported after the first).
+_cc_wide=0
 if [ "${CURIOSITY_KEEP_DISCOVERY:-0}" != 1 ] && [ -z "${ROS_AUTOMATIC_DISCOVERY_RANGE+x}" ] \
     && [ -z "${ROS_STATIC_PEERS+x}" ] && [ -z "${ROS_DISCOVERY_SERVER:-}" ]; then
   export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_STATIC_PEERS=127.0.0.1
 elif [ "${ROS_AUTOMATIC_DISCOVERY_RANGE:-SUBNET}" != LOCALHOST ] \
     || [ -n "${ROS_DISCOVERY_SERVER:-}" ] \
     || [ -n "$(printf '%s' "${ROS_STATIC_PEERS:-}" | tr ';' '\n' | grep -vE '^(127\.|localhost$|$)')" ]; then
+  _cc_wide=1
   echo "ros2_ws/setup.bash: discovery reaches beyond this host, as your shell sets it:" \
     "ROS_AUTOMATIC_DISCOVERY_RANGE=${ROS_AUTOMATIC_DISCOVERY_RANGE-<unset, so SUBNET>}" \
     "ROS_STATIC_PEERS=${ROS_STATIC_PEERS-<unset>}" \
@@ -82,14 +84,17 @@ elif [ "${ROS_AUTOMATIC_DISCOVERY_RANGE:-SUBNET}" != LOCALHOST ] \
     "(docs/two_hosts.md; unset them and source again for this host only)" >&2
 fi
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-0}"
-# Our Fast DDS profile (LARGE_DATA transports, faster announcements: see the file), or with a
-# discovery server its UDP variant; a user's own profile wins. Sourcing again after setting or
-# unsetting ROS_DISCOVERY_SERVER switches between the two.
+# Our Fast DDS profile (faster announcements: see the file); when discovery reaches other hosts
+# by static peers or SUBNET, its variant with the LARGE_DATA transports (TCP between hosts; not
+# with a discovery server, through which such nodes never found each other). A user's own
+# profile wins; sourcing again after changing the discovery settings switches between ours.
 _cc_profile="$_cc_ws/fastdds_profile.xml"
-[ -n "${ROS_DISCOVERY_SERVER:-}" ] && _cc_profile="$_cc_ws/fastdds_profile_discovery_server.xml"
+if [ "$_cc_wide" = 1 ] && [ -z "${ROS_DISCOVERY_SERVER:-}" ]; then
+  _cc_profile="$_cc_ws/fastdds_profile_large_data.xml"
+fi
 case "${FASTRTPS_DEFAULT_PROFILES_FILE:-}" in
-  ""|"$_cc_ws/fastdds_profile.xml"|"$_cc_ws/fastdds_profile_discovery_server.xml")
+  ""|"$_cc_ws/fastdds_profile.xml"|"$_cc_ws/fastdds_profile_large_data.xml")
     export FASTRTPS_DEFAULT_PROFILES_FILE="$_cc_profile" ;;
 esac
 
-unset _cc_ws _cc_root _cc_nounset _cc_var _cc_val _cc_profile
+unset _cc_ws _cc_root _cc_nounset _cc_var _cc_val _cc_profile _cc_wide

@@ -14,6 +14,8 @@ export ROS_DOMAIN_ID="${CURIOSITY_TEST_DOMAIN_ID:-$((100 + $$ % 100))}"
 export CURIOSITY_TEST_DOMAIN_ID="$ROS_DOMAIN_ID"
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_STATIC_PEERS=127.0.0.1
 unset ROS_DISCOVERY_SERVER ROS_SUPER_CLIENT FASTDDS_BUILTIN_TRANSPORTS
+# The one-host profile, whatever profile the shell's settings chose.
+export FASTRTPS_DEFAULT_PROFILES_FILE="$WS/fastdds_profile.xml"
 results="$ROOT/test-results"
 mkdir -p "$results"
 

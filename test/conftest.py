@@ -44,12 +44,11 @@ def bench_module(name):
 @pytest.fixture(scope='session', autouse=True)
 def _localhost_dds():
     """Pin every process of the test session to localhost discovery and its own domain."""
-    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    os.environ['ROS_STATIC_PEERS'] = '127.0.0.1'
-    os.environ['ROS_DOMAIN_ID'] = str(DOMAIN_ID)
-    from curiosity_common.discovery import WIDE_SETTINGS
+    from curiosity_common.discovery import this_host_only, WIDE_SETTINGS
     for name in WIDE_SETTINGS:      # a user's multi-host settings would reach past this host
         os.environ.pop(name, None)
+    # Range, peers, domain, and the one-host profile where the shell had the multi-host one.
+    os.environ.update(this_host_only(os.environ, DOMAIN_ID))
     yield
 
 

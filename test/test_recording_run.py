@@ -127,7 +127,7 @@ def test_a_300_turn_run_records_300_turns_and_replays(ros_env, tmp_path):
     run = RunBag(bag)
     assert run.info['seed'] == '3' and run.info['preset'] == 'experiment2'
     assert run.info['parameters']['turns'] == 300 and run.info['git_revision']
-    assert run.info['bag_format_version'] == 3 and run.info['messages_version'] == '4'
+    assert run.info['bag_format_version'] == 3 and run.info['messages_version'] == '5'
     recorded = run.turns()
     published = _jsonl_turns(record)
     assert [t.index for t in recorded] == list(range(300))

@@ -40,8 +40,16 @@ WIDE_SETTINGS = ('ROS_DISCOVERY_SERVER', 'ROS_SUPER_CLIENT', 'FASTDDS_BUILTIN_TR
 LOCAL_SETTINGS = {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'ROS_STATIC_PEERS': '127.0.0.1'}
 
 
+# setup.bash's profile for a graph across hosts, and the one it exports on one host beside it.
+WIDE_PROFILE, LOCAL_PROFILE = 'fastdds_profile_large_data.xml', 'fastdds_profile.xml'
+
+
 def this_host_only(environ, domain_id):
     """Return a copy of environ with discovery on this host and on domain_id, whatever it held."""
     env = {k: v for k, v in environ.items() if k not in WIDE_SETTINGS}
     env.update(LOCAL_SETTINGS, ROS_DOMAIN_ID=str(domain_id))
+    profile = env.get('FASTRTPS_DEFAULT_PROFILES_FILE', '')
+    if os.path.basename(profile) == WIDE_PROFILE:       # its TCP transport is for other hosts
+        env['FASTRTPS_DEFAULT_PROFILES_FILE'] = os.path.join(os.path.dirname(profile),
+                                                             LOCAL_PROFILE)
     return env

@@ -6,7 +6,7 @@ import pathlib
 import re
 
 from curiosity_common import motor, status
-from curiosity_common.discovery import discovery_settings, what_to_check
+from curiosity_common.discovery import discovery_settings, this_host_only, what_to_check
 from curiosity_common.ground_truth import MIN_AREA_FRACTION, NONE, object_in_view
 from curiosity_common.nothing_seen import is_nothing_seen, nothing_seen_vector
 from curiosity_common.run_id import check_run_id, make_run_id
@@ -79,6 +79,18 @@ def test_discovery_settings_name_domain_range_peers_and_server():
     local = {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'ROS_STATIC_PEERS': '127.0.0.1'}
     assert 'needs ROS_STATIC_PEERS or SUBNET' in what_to_check(local)
     assert 'finds no other' in what_to_check({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'OFF'})
+
+
+def test_this_host_only_drops_wide_settings_and_the_multi_host_profile():
+    wide = {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET', 'ROS_STATIC_PEERS': '10.0.0.2',
+            'ROS_DISCOVERY_SERVER': '10.0.0.9:11811', 'FASTDDS_BUILTIN_TRANSPORTS': 'LARGE_DATA',
+            'FASTRTPS_DEFAULT_PROFILES_FILE': '/ws/fastdds_profile_large_data.xml', 'HOME': '/h'}
+    env = this_host_only(wide, 42)
+    assert env == {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'ROS_STATIC_PEERS': '127.0.0.1',
+                   'ROS_DOMAIN_ID': '42', 'HOME': '/h',
+                   'FASTRTPS_DEFAULT_PROFILES_FILE': '/ws/fastdds_profile.xml'}
+    own = {'FASTRTPS_DEFAULT_PROFILES_FILE': '/mine/profile.xml'}      # a user's own is kept
+    assert this_host_only(own, 1)['FASTRTPS_DEFAULT_PROFILES_FILE'] == '/mine/profile.xml'
 
 
 def test_a_turn_much_slower_than_the_median_names_the_phase_that_waited():

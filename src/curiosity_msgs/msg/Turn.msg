@@ -8,8 +8,7 @@ uint8 STATUS_PERCEPTION_FAILED = 3  # perception answered with an error
 uint8 STATUS_PERCEPTION_TIMEOUT = 4 # perception did not answer within the time-out (after retries)
 uint8 STATUS_INVALID_OBSERVATION = 5 # the observation was malformed (NaN, wrong length); not learned from
 
-# frame_index of a turn whose motion gave no result (no frame): no real frame has it.
-uint64 NO_FRAME = 18446744073709551615
+uint64 NO_FRAME = 18446744073709551615 # frame_index of a turn whose motion gave no result: no real frame has it
 
 std_msgs/Header header              # stamp when the turn completed
 uint32 index                        # turn number, from 0
