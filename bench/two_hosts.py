@@ -142,9 +142,9 @@ def run_once(plan, graph, condition, timeout_s=900.0):
                     graph.start_on('a', 'bridge', planned['bridge'], log_name='bridge-again')
         try:
             events['curiosity_rc'] = curiosity.wait(timeout=timeout_s)
-        except Exception:  # noqa: B902 - a stuck run is a result too
+            graph.procs.pop('curiosity', None)
+        except Exception:  # noqa: B902 - a stuck run is a result too (stop_all ends it)
             events.setdefault('curiosity_rc', 'timed out')
-        graph.procs.pop('curiosity', None)
         recorder = graph.procs.get('recorder')
         if recorder is not None:
             try:
@@ -214,6 +214,8 @@ def main(argv=None):
     parser.add_argument('--profile', default='',
                         help="Fast DDS profile file on both hosts (default: setup.bash's)")
     parser.add_argument('--domain-id', type=int, default=None)
+    parser.add_argument('--run-timeout', type=float, default=900.0,
+                        help='seconds a run may take before it is stopped (default 900)')
     parser.add_argument('--keep', default='')
     parser.add_argument('--json', default='')
     args = parser.parse_args(argv)
@@ -268,7 +270,8 @@ def run_setup(args, out, params, base, setup, name, repeat, reference):
         pair.lose(condition.get('loss', 0))
         before = pair.bytes_crossed()
         started = time.monotonic()
-        events = run_once(plan, TwoHostGraph(pair, envs, folder / 'logs'), condition)
+        events = run_once(plan, TwoHostGraph(pair, envs, folder / 'logs'), condition,
+                          args.run_timeout)
         after = pair.bytes_crossed()
     row = {'setup': setup, 'condition': name, 'repeat': repeat,
            'wall_s': round(time.monotonic() - started, 1),
