@@ -85,10 +85,11 @@ def test_short_run_end_to_end(ros_env, tmp_path):
 def test_the_same_seed_gives_the_same_turns_in_separate_runs(ros_env, tmp_path):
     # Through five processes and DDS: a goal run twice by a lost response (ros2/rclpy#1123)
     # or any timing-dependent draw would show here as a differing executed motion or frame.
-    # The second run spins its nodes with rclpy's EventsExecutor (CURIOSITY_EXECUTOR=events).
+    # The second run spins its nodes with rclpy's Python executors (CURIOSITY_EXECUTOR=rclpy),
+    # the first with the default EventsExecutor.
     from curiosity_bag.bag_reader import RunBag
     turns = []
-    for name, env in (('first', ros_env), ('second', {**ros_env, 'CURIOSITY_EXECUTOR': 'events'})):
+    for name, env in (('first', ros_env), ('second', {**ros_env, 'CURIOSITY_EXECUTOR': 'rclpy'})):
         out = tmp_path / name
         out.mkdir()
         _run(env, out, 40)

@@ -145,7 +145,9 @@ def test_a_run_is_annotated_and_served_to_foxglove(ros_env, tmp_path, ros_contex
             client.close()
         if listener is not None:
             listener.close()
-    assert codes == [0] * len(procs), {n: p.read_text()[-2000:] for n, p in logs.items()}
+    # Each log's end in full (a dict's repr is cut short by pytest).
+    assert codes == [0] * len(procs), f'exit codes {codes}:\n' + '\n'.join(
+        f'--- {n}:\n{p.read_text()[-2000:]}' for n, p in logs.items())
     text = logs['annotator'].read_text()
     assert f'annotator shutting down ({TURNS} images published, 0 turns without a frame, ' \
            '0 frames refused, 0 turns incomplete' in text, text

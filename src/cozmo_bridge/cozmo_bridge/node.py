@@ -17,7 +17,7 @@ import time
 
 from builtin_interfaces.msg import Duration
 from curiosity_common.motor import DISTANCE_BOUNDS_MM, ROTATION_BOUNDS_DEG
-from curiosity_common.ros.node_main import run_node
+from curiosity_common.ros.node_main import default_executor, executor_choice, run_node
 from curiosity_common.ros.parameters import float_range, int_range
 from curiosity_common.ros.qos import ARENA_QOS
 from curiosity_common.topics import (ARENA_TOPIC, CAMERA_FRAME_ID, CAMERA_TOPIC,
@@ -105,6 +105,8 @@ class BridgeNode(Node):
         layout_file = self.get_parameter('layout_file').value or str(default_layout_path())
         self._layout, layout_yaml = read_layout(layout_file)
         self._backend = self._make_backend(backend_name)
+        self.motions_are_instant = (backend_name == 'sim'
+                                    and self.get_parameter('time_scale').value == 0.0)
         arena = self._arena_msg(backend_name, layout_file, layout_yaml)
         self._schedule = motion.RecentreSchedule(
             self.get_parameter('recentre_every_n_turns').value)
@@ -529,11 +531,19 @@ class BridgeNode(Node):
         super().destroy_node()
 
 
+def executor_for(node):
+    """Return the bridge's executor: threads only where a motion takes time."""
+    # A motion that takes time (a robot, or the simulator at time_scale > 0) needs threads: the
+    # stream keeps publishing and cancel requests arrive while the goal runs. An instant one
+    # ends inside its callback, so the default single-threaded executor serves everything.
+    if node.motions_are_instant and executor_choice() == 'events':
+        return default_executor()
+    return MultiThreadedExecutor(num_threads=4)
+
+
 def main(args=None):
     """Run the node until Ctrl-C (SIGINT) or SIGTERM."""
-    # Threads: the stream keeps publishing and cancel requests arrive while a goal runs.
-    return run_node('bridge', BridgeNode, args,
-                    executor_class=lambda: MultiThreadedExecutor(num_threads=4), period_s=0.2)
+    return run_node('bridge', BridgeNode, args, executor_for=executor_for, period_s=0.2)
 
 
 if __name__ == '__main__':

@@ -1,12 +1,14 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
-"""run_node's shutdown: no callback outlives the executor into a destroyed node."""
+"""run_node: the executor it spins on; its shutdown, where no callback outlives the executor."""
 
+import os
 import subprocess
 import sys
 import threading
 import time
 
-from curiosity_common.ros.node_main import shut_down
+from curiosity_common.ros.node_main import default_executor, executor_choice, shut_down
+import pytest
 import rclpy
 from rclpy.context import Context
 from rclpy.executors import MultiThreadedExecutor
@@ -64,6 +66,47 @@ def test_a_node_whose_destruction_hangs_exits_anyway_and_says_so(tmp_path):
     out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
                          timeout=60)
     assert out.returncode == 0, out.stderr
-    assert ('hanging: the middleware did not release the node within 1 s (Fast DDS); exiting '
-            'anyway (3 turns)') in out.stderr
+    assert ('hanging: the executor or the middleware did not release the node within 1 s of '
+            'its stop; exiting anyway (3 turns)') in out.stderr
     assert time.monotonic() - started < 50
+
+
+def test_the_executor_is_rclpys_events_executor_unless_the_environment_asks_otherwise(
+        monkeypatch):
+    from rclpy.executors import SingleThreadedExecutor
+    monkeypatch.delenv('CURIOSITY_EXECUTOR', raising=False)
+    assert executor_choice() == 'events'
+    monkeypatch.setenv('CURIOSITY_EXECUTOR', '')
+    assert executor_choice() == 'events'
+    monkeypatch.setenv('CURIOSITY_EXECUTOR', 'rclpy')
+    assert executor_choice() == 'rclpy'
+    rclpy.init()
+    try:
+        assert isinstance(default_executor(), SingleThreadedExecutor)
+        monkeypatch.setenv('CURIOSITY_EXECUTOR', 'events')
+        executor = default_executor()
+        assert type(executor).__name__ == 'EventsExecutor'
+        executor.shutdown()
+    finally:
+        rclpy.try_shutdown()
+    monkeypatch.setenv('CURIOSITY_EXECUTOR', 'fast')
+    with pytest.raises(ValueError, match="CURIOSITY_EXECUTOR is 'fast'; expected one of "
+                                         'events, rclpy'):
+        executor_choice()
+
+
+def test_a_bad_executor_choice_stops_the_node_with_exit_code_2_and_one_line(tmp_path):
+    script = tmp_path / 'node.py'
+    script.write_text(
+        'from rclpy.node import Node\n'
+        'from curiosity_common.ros.node_main import run_node\n'
+        'class Never(Node):\n'
+        '    def __init__(self):\n'
+        "        raise AssertionError('the node must not be made')\n"
+        "raise SystemExit(run_node('never', Never))\n")
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=60, env={**os.environ, 'CURIOSITY_EXECUTOR': 'threads'})
+    assert out.returncode == 2, out.stderr
+    assert out.stderr.strip() == (
+        "never: environment variable CURIOSITY_EXECUTOR is 'threads'; expected one of events, "
+        'rclpy (or unset: events)')

@@ -7,10 +7,12 @@ wherever the main thread is, and inside a take it becomes a RuntimeError and exi
 (ros/joint_state_publisher#117). A bad parameter stops the node at start-up with exit code 2 and
 one line naming it, never a traceback.
 
-With CURIOSITY_EXECUTOR=events in the environment, a node that would spin on rclpy's
-SingleThreadedExecutor spins on its C++ EventsExecutor (rclpy.experimental) instead: the same
-turns, less CPU per callback (experiment 2, 800 turns: 21.7 -> 24.5 turns/s). Opt-in while rclpy
-calls it experimental.
+A node spins on rclpy's C++ EventsExecutor (rclpy.experimental) by default: the same turns
+as on its SingleThreadedExecutor with a fraction of the CPU a callback costs there (the Python
+executor rebuilds its wait set for every callback), which on two cores is most of the difference
+between ~30 and ~44 turns/s through the graph (docs/benchmarks.md). CURIOSITY_EXECUTOR=rclpy in
+the environment brings back rclpy's Python executors (SingleThreadedExecutor, or whatever the
+node asks for instead), e.g. to rule the executor out when something misbehaves.
 
 A node class may define, each optional:
     done             a threading.Event the node sets when its work is over (the curiosity node
@@ -23,7 +25,9 @@ A node class may define, each optional:
 Destroying the node hangs for good now and then in Fast DDS 2.14's TCP transport (a
 participant's TCP channel waits on a lock its own thread holds; seen at the end of a run across
 two hosts on a link losing 5 % of its packets). The node's work is over by then (its data were
-acknowledged in drain()): after `destroy_timeout_s` the process says so and exits anyway.
+acknowledged in drain(), and finish() has closed what it writes): when the executor's shutdown
+and the node's destruction together take more than `destroy_timeout_s`, the process says so and
+exits anyway, so a stop request always ends the process.
 """
 
 import os
@@ -40,6 +44,27 @@ from rclpy.signals import SignalHandlerOptions
 # A parameter of the wrong type or out of its range, a bad value our own code refuses, a bad
 # topic, service or node name given as a parameter or a remapping.
 START_UP_ERRORS = (ValueError, ParameterException, NameValidationException)
+
+
+# CURIOSITY_EXECUTOR: what spins the nodes ('' = the first).
+EXECUTORS = ('events', 'rclpy')
+
+
+def executor_choice():
+    """Return CURIOSITY_EXECUTOR's choice, one of EXECUTORS; ValueError names a bad value."""
+    value = os.environ.get('CURIOSITY_EXECUTOR', '') or EXECUTORS[0]
+    if value not in EXECUTORS:
+        raise ValueError(f"environment variable CURIOSITY_EXECUTOR is '{value}'; expected one "
+                         f"of {', '.join(EXECUTORS)} (or unset: {EXECUTORS[0]})")
+    return value
+
+
+def default_executor():
+    """Return the executor CURIOSITY_EXECUTOR asks for: EventsExecutor, or rclpy's single one."""
+    if executor_choice() == 'events':
+        from rclpy.experimental.events_executor import EventsExecutor
+        return EventsExecutor()
+    return SingleThreadedExecutor()
 
 
 def _one_line(error):
@@ -69,15 +94,20 @@ def shut_down(executor, timeout_s):
 
 def _exit_unless_released(name, released, timeout_s, summary):
     if not released.wait(timeout_s):
-        print(f'{name}: the middleware did not release the node within {timeout_s:g} s '
-              f'(Fast DDS); exiting anyway' + (f' ({summary})' if summary else ''),
+        print(f'{name}: the executor or the middleware did not release the node within '
+              f'{timeout_s:g} s of its stop; exiting anyway'
+              + (f' ({summary})' if summary else ''),
               file=sys.stderr, flush=True)
         os._exit(0)
 
 
-def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
-             executor_class=SingleThreadedExecutor, period_s=0.1, destroy_timeout_s=10.0):
-    """Create node_class(), spin it until asked to stop; return the process's exit code."""
+def run_node(name, node_class, args=None, errors=START_UP_ERRORS, executor_for=None,
+             period_s=0.1, destroy_timeout_s=10.0):
+    """
+    Create node_class(), spin it until asked to stop; return the process's exit code.
+
+    executor_for(node) returns the executor to spin the node on (default: default_executor()).
+    """
     try:
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     except RuntimeError as error:      # rclpy's RCLError: a missing or malformed --params-file
@@ -88,12 +118,9 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
         signal.signal(signum, lambda *_: asked_to_stop.set())
     node = executor = None
     try:
+        executor_choice()           # a bad CURIOSITY_EXECUTOR stops the node before it starts
         node = node_class()
-        if executor_class is SingleThreadedExecutor and \
-                os.environ.get('CURIOSITY_EXECUTOR') == 'events':
-            from rclpy.experimental.events_executor import EventsExecutor
-            executor_class = EventsExecutor
-        executor = executor_class()
+        executor = executor_for(node) if executor_for is not None else default_executor()
         executor.add_node(node)
         done = getattr(node, 'done', None) or threading.Event()
         # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
@@ -110,12 +137,12 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS,
     finally:
         summary = ''
         if node is not None and hasattr(node, 'finish'):
-            summary = node.finish()
-        if executor is not None:
-            shut_down(executor, timeout_s=5.0)
+            summary = node.finish()     # e.g. the recorder closes its bag: never cut short
         released = threading.Event()
         threading.Thread(target=_exit_unless_released, daemon=True, name='destroy-watchdog',
                          args=(name, released, destroy_timeout_s, summary)).start()
+        if executor is not None:
+            shut_down(executor, timeout_s=5.0)
         if node is not None:
             node.destroy_node()
             # The node is destroyed: log through the plain logger, not its rosout publisher.
