@@ -32,7 +32,8 @@ def test_a_run_across_two_hosts_records_the_one_host_runs_turns(ros_env, tmp_pat
     summary = tmp_path / 'two_hosts.json'
     out = subprocess.run([sys.executable, str(ROOT / 'bench' / 'two_hosts.py'), '--turns',
                           str(TURNS), '--setups', 'static_peers', '--conditions', 'clean',
-                          '--domain-id', str(DOMAIN_ID), '--json', str(summary)],
+                          '--domain-id', str(DOMAIN_ID), '--json', str(summary),
+                          '--run-timeout', '300'],      # within this call's own time-out
                          env=ros_env, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     (row,) = json.loads(summary.read_text())['rows']

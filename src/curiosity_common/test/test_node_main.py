@@ -71,6 +71,30 @@ def test_a_node_whose_destruction_hangs_exits_anyway_and_says_so(tmp_path):
     assert time.monotonic() - started < 50
 
 
+def test_a_destruction_that_hangs_holding_the_gil_still_ends_the_process(tmp_path):
+    # Fast DDS's TCP transport hangs inside rcl_node_fini, which rclpy calls holding the GIL:
+    # no Python thread runs again. ctypes.PyDLL calls libc's pause() the same way.
+    script = tmp_path / 'holding.py'
+    script.write_text(
+        'import ctypes, threading\n'
+        'from rclpy.node import Node\n'
+        'from curiosity_common.ros.node_main import run_node\n'
+        'class Holding(Node):\n'
+        '    def __init__(self):\n'
+        "        super().__init__('holding')\n"
+        '        self.done = threading.Event()\n'
+        '        self.done.set()\n'
+        '    def destroy_node(self):\n'
+        '        ctypes.PyDLL(None).pause()\n'
+        "raise SystemExit(run_node('holding', Holding, destroy_timeout_s=1.0))\n")
+    started = time.monotonic()
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 1, out.stderr
+    assert 'Timeout (0:00:06)!' in out.stderr and 'in destroy_node' in out.stderr, out.stderr
+    assert time.monotonic() - started < 50
+
+
 def test_the_executor_is_rclpys_events_executor_unless_the_environment_asks_otherwise(
         monkeypatch):
     from rclpy.executors import SingleThreadedExecutor

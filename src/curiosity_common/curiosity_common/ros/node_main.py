@@ -27,9 +27,14 @@ participant's TCP channel waits on a lock its own thread holds; seen at the end 
 two hosts on a link losing 5 % of its packets). The node's work is over by then (its data were
 acknowledged in drain(), and finish() has closed what it writes): when the executor's shutdown
 and the node's destruction together take more than `destroy_timeout_s`, the process says so and
-exits anyway, so a stop request always ends the process.
+exits anyway (code 0), so a stop request always ends the process. That watchdog is a Python
+thread, and Fast DDS's hang holds the GIL (rclpy calls rcl_node_fini without releasing it; seen
+in TCPv4Transport's destructor, make test beside another): there no Python thread runs again,
+and faulthandler's timer, a C thread, ends the process 5 s later instead: every thread's stack on
+stderr, exit code 1.
 """
 
+import faulthandler
 import os
 import re
 import signal
@@ -141,6 +146,8 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS, executor_for=N
         released = threading.Event()
         threading.Thread(target=_exit_unless_released, daemon=True, name='destroy-watchdog',
                          args=(name, released, destroy_timeout_s, summary)).start()
+        # Where the hang holds the GIL, only a C thread can end the process.
+        faulthandler.dump_traceback_later(destroy_timeout_s + 5.0, exit=True)
         if executor is not None:
             shut_down(executor, timeout_s=5.0)
         if node is not None:
@@ -150,4 +157,5 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS, executor_for=N
                 f'{name} shutting down' + (f' ({summary})' if summary else ''))
         rclpy.try_shutdown()
         released.set()
+        faulthandler.cancel_dump_traceback_later()
     return 0
