@@ -161,7 +161,10 @@ def main():
     try:
         if args.role == 'robot':
             node = FakeRobot(args)
-            rclpy.spin(node)
+            # Not rclpy.spin(): rclpy 7.1's spin() misses a SIGINT now and then on a busy
+            # machine (5 of 20 beside a make test); a loop that wakes every 0.2 s never did.
+            while rclpy.ok():
+                rclpy.spin_once(node, timeout_sec=0.2)
         else:
             node = Player(args.file)        # publishing needs no spinning
             node.play()

@@ -69,7 +69,10 @@ def main():
     node.create_subscription(Turn, '/curiosity/turn', heard, TURN_QOS)
     print('my_listener up', flush=True)
     try:
-        rclpy.spin(node)
+        # Not rclpy.spin(): rclpy 7.1's spin() misses a Ctrl-C now and then on a busy machine
+        # (5 of 20 SIGINTs beside a make test); a loop that wakes every 0.2 s never did.
+        while rclpy.ok():
+            rclpy.spin_once(node, timeout_sec=0.2)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

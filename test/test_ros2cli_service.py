@@ -25,11 +25,16 @@ def test_list_type_and_find_see_the_service(server):
     # The node's parameter services are there too, as in the real ros2.
     assert '/ros2cli_test_server/get_parameters [rcl_interfaces/srv/GetParameters]' \
         in listed.stdout
-    count = ros2('service', 'list', '-c')
-    assert int(count.stdout) == len([line for line in listed.stdout.splitlines() if line])
-    assert ros2('service', 'type', SERVICE).stdout.strip() == TYPE
-    assert SERVICE in ros2('service', 'find', TYPE).stdout.split()
-    assert SERVICE in ros2('service', 'find', 'std_srvs/SetBool').stdout.split()
+    # Each call is a new process that discovers the graph again: on a busy machine one call's
+    # default spin time can pass before it sees anything (0 counted, beside another make test).
+    expected = len([line for line in listed.stdout.splitlines() if line])
+    count = ros2_until(lambda r: r.stdout.strip() == str(expected), 'service', 'list', '-c')
+    assert int(count.stdout) == expected
+    assert ros2_until(lambda r: r.stdout.strip() == TYPE, 'service', 'type',
+                      SERVICE).stdout.strip() == TYPE
+    for name in (TYPE, 'std_srvs/SetBool'):
+        assert SERVICE in ros2_until(lambda r: SERVICE in r.stdout.split(), 'service', 'find',
+                                     name).stdout.split()
     missing = ros2('service', 'type', '/ros2cli_test/nothing', '--spin-time', '1')
     assert missing.returncode == 1 and 'Unknown service: /ros2cli_test/nothing' in missing.stderr
 
