@@ -95,6 +95,24 @@ def test_a_destruction_that_hangs_holding_the_gil_still_ends_the_process(tmp_pat
     assert time.monotonic() - started < 50
 
 
+def test_a_hang_at_the_interpreters_exit_still_ends_the_process(tmp_path):
+    script = tmp_path / 'exit.py'
+    script.write_text(
+        'import atexit, ctypes\n'
+        'from rclpy.node import Node\n'
+        'from curiosity_common.ros.node_main import run_node\n'
+        'class Bad(Node):\n'
+        '    def __init__(self):\n'
+        "        super().__init__('bad')\n"
+        "        raise ValueError('parameter x is bad')\n"
+        'atexit.register(lambda: ctypes.PyDLL(None).pause())\n'
+        "raise SystemExit(run_node('bad', Bad, destroy_timeout_s=1.0))\n")
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=60)
+    assert 'bad: parameter x is bad' in out.stderr
+    assert out.returncode == 1 and 'Timeout (0:00:01)!' in out.stderr, out.stderr
+
+
 def test_the_executor_is_rclpys_events_executor_unless_the_environment_asks_otherwise(
         monkeypatch):
     from rclpy.executors import SingleThreadedExecutor

@@ -157,5 +157,8 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS, executor_for=N
                 f'{name} shutting down' + (f' ({summary})' if summary else ''))
         rclpy.try_shutdown()
         released.set()
-        faulthandler.cancel_dump_traceback_later()
+        # And the interpreter's exit, where what is left (e.g. the rcl node of a node that
+        # failed at start-up) is destroyed: a fault-suite `wac -p seed:=abc` once ran > 120 s
+        # beside another make test, where it should have exited with code 2 at once.
+        faulthandler.dump_traceback_later(destroy_timeout_s, exit=True)
     return 0
