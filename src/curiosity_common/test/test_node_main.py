@@ -45,13 +45,22 @@ def test_shut_down_waits_for_the_callback_in_flight_and_drops_the_queued_ones():
         context.try_shutdown()
 
 
+def _run_node_script(tmp_path, body, run, env=None):
+    """Run a script of imports, body (a node class) and `raise SystemExit(run)`; its result."""
+    script = tmp_path / 'node.py'
+    script.write_text('import atexit, ctypes, threading\n'
+                      'from rclpy.node import Node\n'
+                      'from curiosity_common.ros.node_main import run_node\n'
+                      + body + f'raise SystemExit({run})\n')
+    return subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                          timeout=60, env=env)
+
+
 def test_a_node_whose_destruction_hangs_exits_anyway_and_says_so(tmp_path):
     # As Fast DDS's TCP transport does now and then: destroy_node() never returns.
-    script = tmp_path / 'hanging.py'
-    script.write_text(
-        'import threading\n'
-        'from rclpy.node import Node\n'
-        'from curiosity_common.ros.node_main import run_node\n'
+    started = time.monotonic()
+    out = _run_node_script(
+        tmp_path,
         'class Hanging(Node):\n'
         '    def __init__(self):\n'
         "        super().__init__('hanging')\n"
@@ -60,11 +69,8 @@ def test_a_node_whose_destruction_hangs_exits_anyway_and_says_so(tmp_path):
         '    def finish(self):\n'
         "        return '3 turns'\n"
         '    def destroy_node(self):\n'
-        '        threading.Event().wait()\n'
-        "raise SystemExit(run_node('hanging', Hanging, destroy_timeout_s=1.0))\n")
-    started = time.monotonic()
-    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
-                         timeout=60)
+        '        threading.Event().wait()\n',
+        "run_node('hanging', Hanging, destroy_timeout_s=1.0)")
     assert out.returncode == 0, out.stderr
     assert ('hanging: the executor or the middleware did not release the node within 1 s of '
             'its stop; exiting anyway (3 turns)') in out.stderr
@@ -74,41 +80,31 @@ def test_a_node_whose_destruction_hangs_exits_anyway_and_says_so(tmp_path):
 def test_a_destruction_that_hangs_holding_the_gil_still_ends_the_process(tmp_path):
     # Fast DDS's TCP transport hangs inside rcl_node_fini, which rclpy calls holding the GIL:
     # no Python thread runs again. ctypes.PyDLL calls libc's pause() the same way.
-    script = tmp_path / 'holding.py'
-    script.write_text(
-        'import ctypes, threading\n'
-        'from rclpy.node import Node\n'
-        'from curiosity_common.ros.node_main import run_node\n'
+    started = time.monotonic()
+    out = _run_node_script(
+        tmp_path,
         'class Holding(Node):\n'
         '    def __init__(self):\n'
         "        super().__init__('holding')\n"
         '        self.done = threading.Event()\n'
         '        self.done.set()\n'
         '    def destroy_node(self):\n'
-        '        ctypes.PyDLL(None).pause()\n'
-        "raise SystemExit(run_node('holding', Holding, destroy_timeout_s=1.0))\n")
-    started = time.monotonic()
-    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
-                         timeout=60)
+        '        ctypes.PyDLL(None).pause()\n',
+        "run_node('holding', Holding, destroy_timeout_s=1.0)")
     assert out.returncode == 1, out.stderr
     assert 'Timeout (0:00:06)!' in out.stderr and 'in destroy_node' in out.stderr, out.stderr
     assert time.monotonic() - started < 50
 
 
 def test_a_hang_at_the_interpreters_exit_still_ends_the_process(tmp_path):
-    script = tmp_path / 'exit.py'
-    script.write_text(
-        'import atexit, ctypes\n'
-        'from rclpy.node import Node\n'
-        'from curiosity_common.ros.node_main import run_node\n'
+    out = _run_node_script(
+        tmp_path,
         'class Bad(Node):\n'
         '    def __init__(self):\n'
         "        super().__init__('bad')\n"
         "        raise ValueError('parameter x is bad')\n"
-        'atexit.register(lambda: ctypes.PyDLL(None).pause())\n'
-        "raise SystemExit(run_node('bad', Bad, destroy_timeout_s=1.0))\n")
-    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
-                         timeout=60)
+        'atexit.register(lambda: ctypes.PyDLL(None).pause())\n',
+        "run_node('bad', Bad, destroy_timeout_s=1.0)")
     assert 'bad: parameter x is bad' in out.stderr
     assert out.returncode == 1 and 'Timeout (0:00:01)!' in out.stderr, out.stderr
 
@@ -138,16 +134,11 @@ def test_the_executor_is_rclpys_events_executor_unless_the_environment_asks_othe
 
 
 def test_a_bad_executor_choice_stops_the_node_with_exit_code_2_and_one_line(tmp_path):
-    script = tmp_path / 'node.py'
-    script.write_text(
-        'from rclpy.node import Node\n'
-        'from curiosity_common.ros.node_main import run_node\n'
-        'class Never(Node):\n'
-        '    def __init__(self):\n'
-        "        raise AssertionError('the node must not be made')\n"
-        "raise SystemExit(run_node('never', Never))\n")
-    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
-                         timeout=60, env={**os.environ, 'CURIOSITY_EXECUTOR': 'threads'})
+    out = _run_node_script(
+        tmp_path, 'class Never(Node):\n'
+                  '    def __init__(self):\n'
+                  "        raise AssertionError('the node must not be made')\n",
+        "run_node('never', Never)", env={**os.environ, 'CURIOSITY_EXECUTOR': 'threads'})
     assert out.returncode == 2, out.stderr
     assert out.stderr.strip() == (
         "never: environment variable CURIOSITY_EXECUTOR is 'threads'; expected one of events, "
