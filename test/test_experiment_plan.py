@@ -1,12 +1,14 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """The plan of an experiment run (pure): perception per preset, fallbacks said, the commands."""
 
+import pathlib
 import re
 
 from curiosity_bringup.experiment_plan import (BAG_TOPICS, Checkpoints, commands, make_plan,
                                                OUR_PERCEPTION, OUR_WAC, parse_overrides,
                                                perception_for, shipped_layouts, unique_run_id)
 import pytest
+import yaml
 
 
 def test_baseline_uses_presence():
@@ -113,6 +115,14 @@ def test_our_preset_is_experiment2_plus_its_options_and_the_papers_are_not(tmp_p
     assert ours.perception == {**paper.perception, **OUR_PERCEPTION}
     assert ours.wac == OUR_WAC and paper.wac == {}
     assert dict(commands(paper))['wac'][-3:] == ['--ros-args', '-p', 'seed:=0']
+
+
+def test_the_launch_files_preset_of_ours_holds_the_runners_options():
+    # The launch file reads ours from a YAML file, the runner from OUR_*: one must not drift.
+    config = yaml.safe_load((pathlib.Path(__file__).parents[1] / 'src' / 'curiosity_bringup' /
+                             'config' / 'experiment2_grounding.yaml').read_text())
+    assert config['/perception']['ros__parameters'] == OUR_PERCEPTION
+    assert config['/wac']['ros__parameters'] == OUR_WAC
 
 
 def test_the_bridge_streams_no_camera_during_a_run_unless_asked(tmp_path):

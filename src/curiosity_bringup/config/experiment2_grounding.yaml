@@ -13,4 +13,5 @@
   ros__parameters:
     scale_features: true
     negatives: all
+    negative_ratio: 50.0
     confidence: calibrated

@@ -38,7 +38,10 @@ NODES = ('recorder', 'wac', 'bridge', 'perception', 'curiosity')
 # The options of ours (experiment2_grounding), chosen by a sweep on development seeds:
 # docs/grounding.md says which sweep and what each option gave.
 OUR_PERCEPTION = {'positional_features': True, 'nothing_seen': 'embed_frame'}
-OUR_WAC = {'scale_features': True, 'negatives': 'all', 'confidence': 'calibrated'}
+# negative_ratio 50: up to 50 negatives a positive, so a category of 6 or more exemplars learns
+# against every exemplar of every other category (a run has ~300), the paper's as many as its own.
+OUR_WAC = {'scale_features': True, 'negatives': 'all', 'negative_ratio': 50.0,
+           'confidence': 'calibrated'}
 # Domains the runner picks from when none is given: clear of 0 (users' default) and of the
 # tests' 100-199; Fast DDS accepts up to 232.
 DOMAIN_BASE, DOMAIN_SPAN = 200, 32
