@@ -37,6 +37,14 @@ OPTION_SETS = {
     'scale+all+norm': dict(scale_features=True, negatives='all', confidence='normalised'),
     'scale+all+cal': dict(scale_features=True, negatives='all', confidence='calibrated'),
     'scale+rings+cal': dict(scale_features=True, confidence='calibrated'),
+    # How many negatives: 3 or 10 a positive, or 50 (every other exemplar, for all but the
+    # smallest categories): our preset's.
+    'scale+all3+cal': dict(scale_features=True, negatives='all', negative_ratio=3.0,
+                           confidence='calibrated'),
+    'scale+all10+cal': dict(scale_features=True, negatives='all', negative_ratio=10.0,
+                            confidence='calibrated'),
+    'scale+every+cal': dict(scale_features=True, negatives='all', negative_ratio=50.0,
+                            confidence='calibrated'),
     'scale+cv+all+cal': dict(scale_features=True, select_C='cv', negatives='all',
                              confidence='calibrated'),
 }
