@@ -45,6 +45,8 @@ OPTION_SETS = {
                             confidence='calibrated'),
     'scale+every+cal': dict(scale_features=True, negatives='all', negative_ratio=50.0,
                             confidence='calibrated'),
+    'scale+every+iso': dict(scale_features=True, negatives='all', negative_ratio=50.0,
+                            confidence='calibrated', calibration='isotonic'),
     'scale+cv+all+cal': dict(scale_features=True, select_C='cv', negatives='all',
                              confidence='calibrated'),
 }

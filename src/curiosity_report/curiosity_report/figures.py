@@ -551,9 +551,11 @@ def reliability_plot(analysis, path):
     ax.set_xlabel('confidence of the prediction')
     ax.set_ylabel('share of right predictions (exact category)')
     ece = metrics.get('wac_expected_calibration_error')
+    floor = metrics.get('wac_ece_if_calibrated')
     auroc = metrics.get('wac_auroc_right_vs_wrong')
     ax.set_title('WAC reliability: ECE '
                  + ('not measured' if ece is None else f'{ece:.3f}')
+                 + ('' if ece is None or floor is None else f' (calibrated: {floor:.3f})')
                  + ', AUROC right vs wrong '
                  + ('not measured' if auroc is None else f'{auroc:.2f}'), fontsize=10)
     ax.legend(loc='upper left', fontsize=8)

@@ -35,6 +35,7 @@ import math
 import pathlib
 from types import SimpleNamespace
 
+from curiosity_common.calibration import ece_if_calibrated
 from curiosity_common.ground_truth import NONE, object_in_view
 from curiosity_common.motor import MOTOR_BOUNDS
 from curiosity_common.slow_turns import SlowTurns
@@ -214,6 +215,11 @@ def _share_field(value):
     return finite(value.get('share')) if isinstance(value, dict) else finite(value)
 
 
+def _confidences(predictions):
+    return [c for c in (finite(row.get('confidence')) for row in predictions or []
+                        if isinstance(row, dict)) if c is not None]
+
+
 def mean_confidence(predictions):
     """Return (mean confidence of right predictions, of wrong ones): exact category match."""
     right, wrong = [], []
@@ -246,6 +252,8 @@ def _evaluation_summary(evaluation):
     out['wac_nothing_seen_to_object'] = _share_field(evaluation.get('nothing_seen_to_object'))
     right, wrong = mean_confidence(evaluation.get('predictions'))
     out.update(wac_mean_confidence_right=right, wac_mean_confidence_wrong=wrong)
+    # From the predictions, so that a bag recorded before the evaluation carried it has it too.
+    out['wac_ece_if_calibrated'] = ece_if_calibrated(_confidences(evaluation.get('predictions')))
     return out
 
 

@@ -56,6 +56,8 @@ CALIBRATION = (
     ('wac_same_object_accuracy', 'same-object accuracy', 'wac_same_object_accuracy'),
     ('wac_expected_calibration_error', 'expected calibration error (10 equal-width bins; '
      '0 = confidence is accuracy)', None),
+    ('wac_ece_if_calibrated', 'the same for a perfectly calibrated confidence with these '
+     'values (its floor at this many predictions)', None),
     ('wac_auroc_right_vs_wrong', 'AUROC: confidence separates right from wrong (0.5 = not '
      'at all)', None),
     ('wac_accuracy_at_80_coverage', 'accuracy of the 80 % most confident predictions', None),

@@ -152,11 +152,16 @@ def test_the_new_wac_fields_reach_the_metrics_and_the_page(tmp_path, frames_writ
     assert m['wac_accuracy_at_80_coverage'] == 0.75 and m['wac_nothing_seen_to_object'] == 0.04
     assert m['wac_mean_confidence_right'] == pytest.approx((0.9 + 0.8 + 0.6) / 3)
     assert m['wac_mean_confidence_wrong'] == pytest.approx((0.7 + 0.5) / 2)
+    # The ECE's floor, from the five predictions' confidences: bins 5..9 hold one each.
+    assert m['wac_ece_if_calibrated'] == pytest.approx(
+        sum(2 * c * (1 - c) for c in (0.9, 0.7, 0.8, 0.5, 0.6)) / 5)
     assert m['wac_exact_accuracy'] == 0.5 and m['wac_paper_hits'] == 1     # the old ones stay
     text = page.read_text()
     assert '| expected calibration error (10 equal-width bins; 0 = confidence is accuracy) | ' \
         '0.12 |' in text
     assert '| exact accuracy over every held-out exemplar | 50.0 % | 20.0 % - 90.0 % |' in text
+    assert ('| the same for a perfectly calibrated confidence with these values (its floor at '
+            'this many predictions) | 0.38 |') in text
     assert '(reliability.png)' in text and '(confusion.png)' in text
     assert 'not measured' not in text.split('### WAC calibration')[1].split('## Bag')[0]
     for name in ('reliability.png', 'confusion.png'):

@@ -26,6 +26,9 @@ its category is the actual one, exactly):
 * ``expected_calibration_error``: 10 equal-width confidence bins ([0, 0.1), ..., [0.9, 1.0],
   the last closed), sum over bins of count / n * |accuracy - mean confidence|; ``reliability``
   lists the bins (low, high, count, mean_confidence, accuracy; the last two None when empty);
+* ``ece_if_calibrated``: the ECE a perfectly calibrated confidence would show, on average,
+  with these confidences and this many predictions (curiosity_common.calibration): the floor
+  that the measured ECE is read against (about 0.1 for a run's ~60 held-out exemplars);
 * ``auroc_right_vs_wrong``: how well confidence ranks right above wrong predictions
   (roc_auc_score; ties count one half; None when all are right or all wrong);
 * ``accuracy_at_80_coverage``: the accuracy of the ceil(0.8 n) most confident predictions.
@@ -45,6 +48,7 @@ from dataclasses import asdict, dataclass, field
 import math
 import warnings
 
+from curiosity_common.calibration import bin_index, CALIBRATION_BINS, ece_if_calibrated
 from curiosity_common.ground_truth import NONE
 import numpy as np
 from scipy.stats import binomtest
@@ -52,7 +56,6 @@ from sklearn.metrics import confusion_matrix, roc_auc_score
 
 from .wac import as_vectors, DEFAULT_C_GRID, DEFAULT_CV_FOLDS, WordsAsClassifiers
 
-CALIBRATION_BINS = 10
 COVERAGE = 0.8
 
 
@@ -107,6 +110,7 @@ class Evaluation:
     exact_accuracy_ci: object = None                    # [low, high], 95 % Wilson
     same_object_accuracy_ci: object = None
     expected_calibration_error: object = None
+    ece_if_calibrated: object = None                    # the ECE's floor at these confidences
     reliability: list = field(default_factory=list)     # per bin: low, high, count, ...
     auroc_right_vs_wrong: object = None
     accuracy_at_80_coverage: object = None
@@ -184,8 +188,7 @@ def reliability_bins(confidence, right, bins=CALIBRATION_BINS):
     """Return the equal-width bins of confidence in [0, 1] with their counts and accuracies."""
     confidence = np.asarray(confidence, dtype=float)
     right = np.asarray(right, dtype=float)
-    # Bin k holds [k / bins, (k + 1) / bins); 1.0 goes to the last bin.
-    index = np.minimum((confidence * bins).astype(int), bins - 1)
+    index = bin_index(confidence, bins)
     rows = []
     for k in range(bins):
         member = index == k
@@ -360,6 +363,7 @@ def _confidence_metrics(result, trained, truth):
         result.same_object_accuracy_ci = wilson_interval(same, n)
     result.expected_calibration_error = expected_calibration_error(confidence, right)
     result.reliability = reliability_bins(confidence, right)
+    result.ece_if_calibrated = ece_if_calibrated(confidence)
     result.auroc_right_vs_wrong = auroc(confidence, right)
     result.accuracy_at_80_coverage = accuracy_at_coverage(confidence, right)
     labels = sorted(trained)

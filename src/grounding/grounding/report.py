@@ -98,6 +98,8 @@ def render_markdown(evaluation, title='WAC evaluation'):
         ('same-object accuracy, 95 % Wilson interval',
          _interval(e.same_object_accuracy, e.same_object_accuracy_ci)),
         ('expected calibration error (10 bins)', _number(e.expected_calibration_error)),
+        ('the same, of a perfectly calibrated confidence (its floor at this n)',
+         _number(e.ece_if_calibrated)),
         ('AUROC of confidence, right vs wrong', _number(e.auroc_right_vs_wrong)),
         ('accuracy of the 80 % most confident', _pct(e.accuracy_at_80_coverage)),
         ("'nothing seen' exemplars put in an object's category", _nothing_seen(e)),

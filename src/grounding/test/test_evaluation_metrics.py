@@ -4,6 +4,7 @@
 import json
 import math
 
+from curiosity_common.calibration import ece_if_calibrated
 from curiosity_common.ground_truth import NONE
 from grounding.category_tree import CategoryTree
 from grounding.evaluation import (accuracy_at_coverage, auroc, confusion, evaluate,
@@ -117,7 +118,10 @@ def test_the_new_figures_are_in_the_dict_and_the_report():
     assert data['options']['confidence'] == 'normalised'
     assert data['options']['negatives'] == 'all'
     assert len(data['reliability']) == 10
+    assert data['ece_if_calibrated'] == pytest.approx(
+        ece_if_calibrated([p.confidence for p in result.predictions]))
     text = render_markdown(result)
+    assert '| the same, of a perfectly calibrated confidence (its floor at this n) |' in text
     assert 'confidence normalised' in text and 'negatives all' in text
     low, high = data['exact_accuracy_ci']
     assert (f'| exact accuracy, 95 % Wilson interval | {100 * result.exact_accuracy:.1f} % '
