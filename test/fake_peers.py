@@ -29,10 +29,10 @@ from curiosity_msgs.msg import InterestTree, InterestTreeUpdate, Observation, Ro
 from curiosity_msgs.srv import Perceive
 import rclpy
 from rclpy.action import ActionServer
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message, serialize_message
+from rclpy.signals import SignalHandlerOptions
 from rclpy.task import Future
 
 TURN_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
@@ -156,20 +156,21 @@ def main():
     parser.add_argument('--nan', type=int, default=0)
     parser.add_argument('--fail-perception', type=int, default=0)
     args = parser.parse_args()
-    rclpy.init()
+    # Ctrl-C is Python's KeyboardInterrupt here, not rclpy's handler: rclpy 7.1's spin() misses
+    # a SIGINT now and then on a busy machine (5 of 20 beside a make test), and its handler can
+    # shut the context down between rclpy.ok() and spin_once's timer (RCLError, exit 1).
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     node = None
     try:
         if args.role == 'robot':
             node = FakeRobot(args)
-            # Not rclpy.spin(): rclpy 7.1's spin() misses a SIGINT now and then on a busy
-            # machine (5 of 20 beside a make test); a loop that wakes every 0.2 s never did.
-            while rclpy.ok():
+            while True:                     # a 0.2 s wait lets the KeyboardInterrupt in
                 rclpy.spin_once(node, timeout_sec=0.2)
         else:
             node = Player(args.file)        # publishing needs no spinning
             node.play()
             time.sleep(1.0)
-    except (KeyboardInterrupt, ExternalShutdownException):
+    except KeyboardInterrupt:
         pass
     finally:
         if node is not None:

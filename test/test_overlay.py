@@ -54,11 +54,12 @@ install_scripts=$base/lib/{PACKAGE}
 LISTENER = """from curiosity_common.ros.qos import TURN_QOS
 from curiosity_msgs.msg import Turn
 import rclpy
-from rclpy.executors import ExternalShutdownException
+from rclpy.signals import SignalHandlerOptions
 
 
 def main():
-    rclpy.init()
+    # Ctrl-C as Python's KeyboardInterrupt (see docs/extending.md's perception node for why).
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     node = rclpy.create_node('my_listener')
 
     def heard(msg):
@@ -69,11 +70,9 @@ def main():
     node.create_subscription(Turn, '/curiosity/turn', heard, TURN_QOS)
     print('my_listener up', flush=True)
     try:
-        # Not rclpy.spin(): rclpy 7.1's spin() misses a Ctrl-C now and then on a busy machine
-        # (5 of 20 SIGINTs beside a make test); a loop that wakes every 0.2 s never did.
-        while rclpy.ok():
+        while True:                         # a 0.2 s wait lets the KeyboardInterrupt in
             rclpy.spin_once(node, timeout_sec=0.2)
-    except (KeyboardInterrupt, ExternalShutdownException):
+    except KeyboardInterrupt:
         pass
     finally:
         node.destroy_node()
