@@ -20,6 +20,7 @@ play: publishes a recorded file's messages again, in order, as a bag player woul
 import argparse
 import base64
 import json
+import signal
 import sys
 import threading
 import time
@@ -158,8 +159,10 @@ def main():
     args = parser.parse_args()
     # Ctrl-C is Python's KeyboardInterrupt here, not rclpy's handler: rclpy 7.1's spin() misses
     # a SIGINT now and then on a busy machine (5 of 20 beside a make test), and its handler can
-    # shut the context down between rclpy.ok() and spin_once's timer (RCLError, exit 1).
+    # shut the context down between rclpy.ok() and spin_once's timer (RCLError, exit 1). Set
+    # explicitly: a process started in the background inherits SIGINT ignored.
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     node = None
     try:
         if args.role == 'robot':

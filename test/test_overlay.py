@@ -51,7 +51,9 @@ script_dir=$base/lib/{PACKAGE}
 install_scripts=$base/lib/{PACKAGE}
 """
 # The node uses our message package and our QoS profile, both from the underlay.
-LISTENER = """from curiosity_common.ros.qos import TURN_QOS
+LISTENER = """import signal
+
+from curiosity_common.ros.qos import TURN_QOS
 from curiosity_msgs.msg import Turn
 import rclpy
 from rclpy.signals import SignalHandlerOptions
@@ -60,6 +62,7 @@ from rclpy.signals import SignalHandlerOptions
 def main():
     # Ctrl-C as Python's KeyboardInterrupt (see docs/extending.md's perception node for why).
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     node = rclpy.create_node('my_listener')
 
     def heard(msg):
