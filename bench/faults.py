@@ -68,6 +68,7 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 UP_TIMEOUT_S = 90.0          # a node's start (imports, discovery) on a busy 2-core machine
 CALL_TIMEOUT_S = 20.0        # one service call, action goal or log line
+RESEND_S = 15.0              # an unanswered idempotent request is sent again after this
 PROCESS_TIMEOUT_S = 120.0    # a short-lived command (a refused start, reindex, ros2 ...)
 NODE_NAMES = {('cozmo_bridge', 'bridge'): 'bridge', ('perception', 'perception'): 'perception',
               ('curiosity', 'curiosity'): 'curiosity', ('curiosity', 'replay'): 'replay',
@@ -336,6 +337,7 @@ class Side:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self._stopping = threading.Event()
+        self.sent = 0                   # requests call_again sent for its last answer
         self._thread = threading.Thread(target=self._spin, name='faults-side', daemon=True)
         self._thread.start()
 
@@ -358,6 +360,28 @@ class Side:
         """Call a service once it is up; return the response."""
         wait_until(client.service_is_ready, UP_TIMEOUT_S, f'the service {client.srv_name}')
         return self.wait(client.call_async(request), timeout, f'answer from {client.srv_name}')
+
+    def call_again(self, client, request, timeout=60.0, every=RESEND_S):
+        """Call an idempotent service, sending the request again every `every` s unanswered.
+
+        Just after a SIGKILL the killed server's endpoints stay in discovery until their
+        lease ends (20 s): a new client can be 'ready' through the ghost alone, and a
+        request sent then reaches nobody (services keep no history for late joiners).
+        The first answer to any of the requests is returned.
+        """
+        wait_until(client.service_is_ready, UP_TIMEOUT_S, f'the service {client.srv_name}')
+        done = threading.Event()
+        futures = []
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            future = client.call_async(request)
+            future.add_done_callback(lambda _: done.set())
+            futures.append(future)
+            if done.wait(min(every, max(0.0, deadline - time.monotonic()))):
+                self.sent = len(futures)
+                return next(f for f in futures if f.done()).result()
+        raise Failure(f'no answer from {client.srv_name} within {timeout:.0f} s '
+                      f'({len(futures)} requests sent)')
 
     def matched(self, publisher, count=1, timeout=UP_TIMEOUT_S):
         """Wait until publisher has count subscribers."""
@@ -1846,7 +1870,7 @@ def kill_wac(run, kind):
     wac.wait_log(r'categories at turn \d+')
     client = run.side.node.create_client(Trigger, EVALUATE_SERVICE)
     try:
-        answer = run.side.call(client, Trigger.Request(), timeout=60)
+        answer = run.side.call_again(client, Trigger.Request(), timeout=90)
     finally:
         run.side.node.destroy_client(client)
     gap = re.search(r'\| tree points whose turn never arrived \| (\d+) \|', answer.message)
@@ -1854,7 +1878,9 @@ def kill_wac(run, kind):
         raise Failure(f'the restarted wac does not name the turns it missed: '
                       f'{answer.message[:300]!r}')
     no_traceback(wac)
-    return f'the restarted wac evaluates, naming {gap.group(1)} tree points whose turn it missed'
+    again = f' (asked {run.side.sent} times)' if run.side.sent > 1 else ''
+    return (f'the restarted wac evaluates{again}, naming {gap.group(1)} tree points whose turn '
+            f'it missed')
 
 
 def kill_recorder(run, kind):
