@@ -113,6 +113,9 @@ CHECKS = {
     'scale+all+cal,scale+rings+cal': 'not run: needs the development runs (seeds 100-102, '
                                      'minutes each); src/grounding/test/test_wac_options.py '
                                      'tests the options',
+    'python bench/pooled_calibration.py sweeps/grounding':
+        'not run: needs the sweep above (31 min); test/test_pooled_calibration.py tests the '
+        'pooling',
     # docs/interfaces.md
     'ros2 run curiosity_bag upgrade bags/<run-id> [bags/<run-id> ...]':
         'src/curiosity_bag/test/test_bag_format.py',
@@ -273,8 +276,20 @@ class Shell:
         return log
 
     def run(self, line, timeout=180):
-        return subprocess.run(self.argv(line), env=self.env, cwd=self.folder,
-                              capture_output=True, text=True, timeout=timeout)
+        try:
+            return subprocess.run(self.argv(line), env=self.env, cwd=self.folder,
+                                  capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired as exc:    # say what it printed before it hung
+            out = [(b or b'').decode(errors='replace') if isinstance(b, bytes) else (b or '')
+                   for b in (exc.stdout, exc.stderr)]
+            pytest.fail(f'{line!r} did not end within {timeout} s; stdout:\n{out[0][-3000:]}'
+                        f'\nstderr:\n{out[1][-3000:]}')
+
+    def interrupt(self, name, timeout=30):
+        """Ctrl-C one started line; return its exit status."""
+        proc, _ = self.procs[name]
+        os.killpg(proc.pid, signal.SIGINT)
+        return proc.wait(timeout=timeout)
 
     def stop(self):
         for proc, _ in self.procs.values():
@@ -314,24 +329,42 @@ def test_the_readme_graph_by_hand_as_written(ros_env, tmp_path):
         logs['curiosity'] = shell.start('curiosity', nodes[-1])
         _wait(lambda: 'turn 1/300' in logs['curiosity'].read_text(), 120, 'the first turn')
 
-        # While it runs: the graph, the run's identity, its turns.
+        # While it runs: the graph, the run's identity, its turns. The run takes ~10 s here,
+        # about what three CLI start-ups one after another take on a loaded machine: the three
+        # lines start at once, in the background, and the test waits for what they print.
+        curiosity = shell.procs['curiosity'][0]
+        logs.update(node_list=shell.start('node_list', live[0]),
+                    run_info=shell.start('run_info', live[1]), turns=shell.start('turns', live[2]))
+
+        def printed(name, *words):
+            if all(w in logs[name].read_text() for w in words):
+                return True
+            assert curiosity.poll() is None, f'the run ended before {name} printed {words} ' \
+                f'(a machine too loaded?): {logs[name].read_text()[-2000:]}'
+            return False
+
         # A graph query waits briefly for discovery: on a busy machine, ask again.
         wanted = {'/bridge', '/perception', '/recorder', '/wac', '/curiosity'}
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 60
         while True:
-            node_list = shell.run(live[0])
-            if wanted <= set(node_list.stdout.split()) or time.monotonic() > deadline:
+            assert shell.procs['node_list'][0].wait(timeout=60) == 0, logs['node_list'].read_text()
+            listed = set(logs['node_list'].read_text().split())
+            if wanted <= listed:
                 break
-        assert wanted <= set(node_list.stdout.split()), node_list.stdout
-        run_info = shell.run(live[1], timeout=60)
-        assert run_info.returncode == 0 and 'preset: experiment2' in run_info.stdout
-        assert re.search(r'^seed: 7$', run_info.stdout, re.M), run_info.stdout
-        run_id = re.search(r'^run_id: (\S+)$', run_info.stdout, re.M).group(1)
-        turns = shell.run(f'timeout -s INT 10 {live[2]}', timeout=60)
-        assert 'index:' in turns.stdout and 'goal:' in turns.stdout, turns.stdout[-2000:]
+            assert curiosity.poll() is None and time.monotonic() < deadline, \
+                f'{live[0]!r} never listed {sorted(wanted - listed)} while the run ran'
+            logs['node_list'] = shell.start('node_list', live[0])
+        _wait(lambda: printed('run_info', 'run_id: ', '---'), 120, f'{live[1]!r}')
+        assert shell.procs['run_info'][0].wait(timeout=30) == 0, logs['run_info'].read_text()
+        run_info = logs['run_info'].read_text()
+        assert 'preset: experiment2' in run_info, run_info
+        assert re.search(r'^seed: 7$', run_info, re.M), run_info
+        run_id = re.search(r'^run_id: (\S+)$', run_info, re.M).group(1)
+        _wait(lambda: printed('turns', 'index:', 'goal:'), 120, f'a turn from {live[2]!r}')
+        assert shell.interrupt('turns') == 0, logs['turns'].read_text()[-2000:]
 
         # It ends by itself: curiosity, then the recorder, exit 0.
-        curiosity, recorder = shell.procs['curiosity'][0], shell.procs['recorder'][0]
+        recorder = shell.procs['recorder'][0]
         assert curiosity.wait(timeout=600) == 0, logs['curiosity'].read_text()[-3000:]
         assert recorder.wait(timeout=60) == 0, logs['recorder'].read_text()[-3000:]
         assert '300 turns done' in logs['curiosity'].read_text()
