@@ -51,6 +51,7 @@ class ReplayNode(Node):
 
     def _on_recorded_turn(self, turn):
         refused, duplicates = len(self.checker.refused), len(self.checker.duplicates)
+        gaps = len(self.checker.gaps)
         checks = self.checker.on_turn(turn.index, turn.status == Turn.STATUS_OK,
                                       [turn.goal.rotation_deg, turn.goal.distance_mm],
                                       list(turn.predicted_vector), list(turn.observed_vector),
@@ -60,6 +61,13 @@ class ReplayNode(Node):
             self.get_logger().warning(f'replay: turn {index} refused: {reason}')
         for index, reason in self.checker.duplicates[duplicates:]:
             self.get_logger().warning(f'replay: turn {index}: {reason}')
+        for first, last in self.checker.gaps[gaps:]:
+            turns = f'turn {first}' if first == last else f'turns {first}-{last}'
+            self.get_logger().error(
+                f'replay: {turns} never arrived (turn {turn.index} did), so no tree from here on '
+                'can match: was the bag played before this node was up, or its first messages '
+                'sent before discovery matched them? Start the replay node again and play the '
+                'bag once it is up (ros2 bag play waits --wait-for-subscribers for it)')
         self._report(checks)
 
     def _on_recorded_tree(self, tree):
@@ -103,7 +111,9 @@ class ReplayNode(Node):
         return (f'replay: {len(self.checker.processed)} turns, '
                 f'{sum(c.matches for c in snapshots)}/{len(snapshots)} snapshots and '
                 f'{sum(c.matches for c in updates)}/{len(updates)} updates match, '
-                f'{len(self.checker.pending)} not compared')
+                f'{len(self.checker.pending)} not compared'
+                + (f', {sum(b - a + 1 for a, b in self.checker.gaps)} turns never arrived'
+                   if self.checker.gaps else ''))
 
 
 def main(args=None):

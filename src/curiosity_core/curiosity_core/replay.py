@@ -48,15 +48,26 @@ class ReplayChecker:
         self.checks = []
         self._pending = []            # (turn_index, regions, base point count or None)
         self._changes = {}            # turn index -> the regions its learning changed
+        self.gaps = []                # (first, last): turns that never came before a later one
+        self._last_heard = -1         # the highest turn index heard, any copy
 
     def on_turn(self, index, ok, goal, prediction, observed, competence=None):
         """Take one recorded turn; return the snapshot checks it made possible."""
+        # A bag plays its turns in order, from 0: a jump means turns lost on the way (the
+        # player began before this node's subscriptions matched, say), and nothing after it
+        # can match; the node says so once rather than in every comparison.
+        if index > self._last_heard + 1:
+            self.gaps.append((self._last_heard + 1, index - 1))
+        self._last_heard = max(self._last_heard, index)
         fingerprint = _fingerprint(ok, goal, prediction, observed, competence)
         if index in self.processed:
             if self._fingerprints.get(index) != fingerprint:
                 self.duplicates.append((index, 'another copy with other values came after the '
                                                'one replayed; ignored'))
             return []
+        # A bag plays its turns in order, from 0: a jump means turns lost on the way (the
+        # player started before this node's subscriptions matched, say); nothing after it can
+        # match, so say so once, not in every comparison.
         if ok:
             mark = self.agent.tree_mark()
             try:

@@ -151,3 +151,17 @@ def test_replay_reports_an_update_that_differs():
     wrong = [check for check in checker.checks if not check.matches]
     assert [check.turn_index for check in wrong] == [30]
     assert 'learning_progress' in wrong[0].problems[0]
+
+
+def test_turns_that_never_arrived_are_named_once_and_a_refused_turn_is_no_gap():
+    config, messages = _recording(turns=40)
+    turns = [m for m in messages if m[0] == 'turn']
+    lost = {turns[i][1] for i in range(4)} | {turns[20][1]}
+    checker = _play(config, [m for m in messages if m[0] != 'turn' or m[1] not in lost])
+    assert checker.gaps == [(0, 3), (20, 20)]
+    assert not all(check.matches for check in checker.checks)
+
+    bad = [m if m[0] != 'turn' or m[1] != 5 or not m[2] else
+           m[:5] + (np.full(8, np.nan, np.float32),) + m[6:] for m in messages]
+    checker = _play(config, bad)
+    assert [index for index, _ in checker.refused] == [5] and checker.gaps == []

@@ -76,9 +76,9 @@ def add_verb(verbs):
                              f'without a value {DEFAULT_CLOCK_HZ:g} Hz.')
     parser.add_argument('--disable-keyboard-controls', action='store_true',
                         help='disables keyboard controls for playback')
-    parser.add_argument('--wait-for-subscribers', type=float, default=1.5, metavar='SEC',
+    parser.add_argument('--wait-for-subscribers', type=float, default=3.0, metavar='SEC',
                         help='Wait up to SEC seconds for the subscriptions already in the graph '
-                             'to match before the first message (default: 1.5)')
+                             'to match before the first message (not in rosbag2; default: 3)')
     parser.add_argument('--wait-for-acks', type=float, default=DEFAULT_WAIT_FOR_ACKS_S,
                         metavar='SEC',
                         help='Before exiting, wait up to SEC seconds for the reliable '
@@ -172,7 +172,11 @@ def _wait_for_matches(node, publishers, timeout):
         return
     start = time.monotonic()
     # No daemon: first let discovery show the subscriptions there are, then let them match.
-    graph.wait_for_graph(node, timeout, min_wait=min(0.5, timeout / 2), settle=0.2)
+    # The graph must stay still for two of our profile's participant announcements (0.3 s
+    # apart): a participant that missed the player's first hello shows up at the next one
+    # (with 0.5 s and 0.2 s, a replay node once lost its first four turns).
+    graph.wait_for_graph(node, timeout, min_wait=min(0.6, timeout / 2),
+                         settle=min(0.6, timeout / 3))
 
     def matched():
         return all(p.get_subscription_count() >= node.count_subscribers(t)
