@@ -479,6 +479,27 @@ def test_topic_hz(talker):
     assert '\tmin: ' in out and ' std dev: ' in out and 'window: 11' in out
 
 
+def test_topic_echo_once_waits_for_the_publisher_when_a_subscriber_showed_the_type(
+        _localhost_dds):
+    # Without a daemon the type of a topic can be known from a subscriber before its
+    # publisher is: echo must not then subscribe volatile and miss a latched message.
+    topic = '/ros2cli_test/latched'
+    with fixture_process(FIXTURES / 'listener.py', f'{topic}=std_msgs/msg/String',
+                         what='listener'):
+        with watch(ros2_command() + ['topic', 'echo', topic, '--once', '--spin-time',
+                                     '120']) as echo:
+            # The echo is up (its hidden node in the graph) and can see the listener's type.
+            ros2_until(lambda r: sum(n.startswith('/_ros2cli_') for n in r.stdout.split()) >= 2,
+                       'node', 'list', '-a', deadline_s=60)
+            with spawn(ros2_command() + ['topic', 'pub', topic, 'std_msgs/msg/String',
+                                         'data: kept', '--once', '-w', '0',
+                                         '--qos-durability', 'transient_local',
+                                         '--keep-alive', '120']):   # published unmatched
+                assert echo.wait_for(lambda out, _: '---' in out, timeout=120), echo.stop()
+            out, err = echo.stop()
+    assert out == 'data: kept\n---\n', err
+
+
 def test_topic_pub_is_seen_by_echo(_localhost_dds):
     topic = '/ros2cli_test/pubbed'
     with spawn(ros2_command() + ['topic', 'echo', topic, 'std_msgs/msg/String', '--once']) as echo:

@@ -216,10 +216,14 @@ def _resolve_type(node, topic, args):
         graph.wait_for_graph(node, min(args.spin_time, 0.5),
                              ready=lambda: node.count_publishers(topic) > 0, settle=0.1)
         return msg_class
-    found = graph.wait_for_graph(node, args.spin_time,
-                                 ready=lambda: bool(graph.topic_types(node, topic)), settle=0.1)
+    # Wait for a publisher, not only the type: the type may come first from a subscriber,
+    # and the QoS chosen before the publishers are known would be volatile, missing what a
+    # transient-local publisher (a latched /curiosity/run_info) holds. Without a daemon
+    # this is a race each run; a topic with subscribers only is echoed after --spin-time.
+    graph.wait_for_graph(node, args.spin_time, settle=0.1, ready=lambda: bool(
+        graph.topic_types(node, topic)) and node.count_publishers(topic) > 0)
     types = graph.topic_types(node, topic)
-    if not found or not types:
+    if not types:
         print(f'WARNING: topic [{topic}] does not appear to be published yet', file=sys.stderr)
         return 'Could not determine the type for the passed topic'
     if len(types) > 1:
