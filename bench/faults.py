@@ -1883,6 +1883,19 @@ def kill_wac(run, kind):
             f'it missed')
 
 
+def copy_live_bag(bag, target, tries=10):
+    """Copy a bag folder the recorder is writing; a file it moves meanwhile means try again."""
+    # A split or a metadata write renames files out of .writing/ while copytree walks it.
+    for attempt in range(tries):
+        try:
+            shutil.copytree(bag, target)
+            return
+        except shutil.Error as exc:
+            shutil.rmtree(target, ignore_errors=True)
+            if attempt == tries - 1:
+                raise Failure(f'no copy of the live bag {bag} in {tries} tries: {exc}') from None
+
+
 def kill_recorder(run, kind):
     """SIGKILL the recorder mid-run, `reindex` its bag, start it again: no recorded turn lost."""
     recorder, bag = run.procs['recorder'], run.bags[-1]
@@ -1891,7 +1904,7 @@ def kill_recorder(run, kind):
                f'{wanted} turns before the kill')
     first = run.monitor.last_index()
     before_copy = run.folder / 'recorded-before-the-kill'
-    shutil.copytree(bag, before_copy)
+    copy_live_bag(bag, before_copy)
     recorder.kill()
     reindex = executable('curiosity_bag', 'reindex')
     copied = reindex_here(before_copy)

@@ -44,6 +44,7 @@ import time
 
 from curiosity_bag.bag_reader import lineage, RunBag
 from curiosity_bringup.experiment_plan import commands, make_plan
+from curiosity_core.interest_tree import diff_regions
 import numpy as np
 
 EXACT = ('index', 'seed', 'goal', 'goal_was_random', 'executed', 'capture_pose', 'final_pose',
@@ -217,15 +218,24 @@ def compare(whole_bag, child_bag):
         wrong = differences(resumed[index], whole[index])
         if wrong:
             different[index] = wrong
-    last_whole = list(RunBag(whole_bag).tree_states())[-1][1]
-    last_resumed = list(chain[-1].tree_states())[-1][1]
+    whole_problems, resumed_problems = [], []
+    last_whole = RunBag(whole_bag).final_tree(whole_problems)
+    last_resumed = chain[-1].final_tree(resumed_problems)
+    # What differs, and what the bags' tree messages said, so that a failure explains itself.
+    tree_differences = diff_regions(last_whole[1], last_resumed[1])[:5] + [
+        f'uninterrupted bag: {p}' for p in whole_problems[:3]] + [
+        f'resumed bag: {p}' for p in resumed_problems[:3]]
+    if last_whole[0] != last_resumed[0]:
+        tree_differences.insert(0, f'last tree at turn {last_whole[0]} uninterrupted, '
+                                   f'{last_resumed[0]} resumed')
     return {'turns_uninterrupted': len(whole), 'turns_interrupted': len(resumed),
             'missing': sorted(set(whole) - set(resumed)),
             'extra': sorted(set(resumed) - set(whole)),
             'equal': len(set(whole) & set(resumed)) - len(different),
             'different': {str(k): v for k, v in list(different.items())[:20]},
             'different_count': len(different),
-            'last_tree_equal': last_whole == last_resumed}
+            'last_tree_equal': last_whole[1] == last_resumed[1],
+            'last_tree_differences': [] if last_whole[1] == last_resumed[1] else tree_differences}
 
 
 def main(argv=None):
@@ -285,6 +295,8 @@ def main(argv=None):
           f"{', '.join(summary['placed']) or 'no pose'}; {summary['seconds']} s")
     if summary['different_count']:
         print(f"first differences (turn: fields): {summary['different']}")
+    if not summary['last_tree_equal']:
+        print(f"last tree: {'; '.join(summary['last_tree_differences'])}")
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(summary, indent=1) + '\n')
     print('PASS' if ok else 'FAIL')
