@@ -65,9 +65,6 @@ class ReplayChecker:
                 self.duplicates.append((index, 'another copy with other values came after the '
                                                'one replayed; ignored'))
             return []
-        # A bag plays its turns in order, from 0: a jump means turns lost on the way (the
-        # player started before this node's subscriptions matched, say); nothing after it can
-        # match, so say so once, not in every comparison.
         if ok:
             mark = self.agent.tree_mark()
             try:
