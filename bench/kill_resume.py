@@ -225,6 +225,8 @@ def compare(whole_bag, child_bag):
     tree_differences = diff_regions(last_whole[1], last_resumed[1])[:5] + [
         f'uninterrupted bag: {p}' for p in whole_problems[:3]] + [
         f'resumed bag: {p}' for p in resumed_problems[:3]]
+    if not tree_differences:
+        tree_differences = ['the regions differ only within 1e-9 (the last bits of floats)']
     if last_whole[0] != last_resumed[0]:
         tree_differences.insert(0, f'last tree at turn {last_whole[0]} uninterrupted, '
                                    f'{last_resumed[0]} resumed')
