@@ -211,8 +211,9 @@ def test_curiosity_runs_its_turns_on_the_documented_perception_node(built_overla
         assert wait_for_log(logs['mine'], 'my_perception up: mean colour, 4-d', 30), \
             logs['mine'].read_text()
         assert wait_for_log(logs['listener'], 'my_listener up', 30), logs['listener'].read_text()
-        curiosity = _overlay_run(ws, 'ros2 run curiosity curiosity --ros-args -p turns:=5',
-                                 logs['curiosity'])
+        # The listener must hear turn 0: curiosity waits for it, as the README's graph does.
+        curiosity = _overlay_run(ws, 'ros2 run curiosity curiosity --ros-args -p turns:=5 '
+                                 '-p wait_for_turn_subscribers:=1', logs['curiosity'])
         procs.append(curiosity)
         assert curiosity.wait(timeout=90) == 0, logs['curiosity'].read_text()
         # Every turn learned from the node's 4-d vectors (status 0: not refused, not failed).
