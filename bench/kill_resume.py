@@ -205,6 +205,18 @@ def _replace(argv, name, value):
     return [f'{name}:={value}' if arg.startswith(f'{name}:=') else arg for arg in argv]
 
 
+def last_tree_differences(whole, resumed, whole_problems, resumed_problems):
+    """Say how two last trees ((turn, regions)) differ and what their bags' trees said."""
+    out = diff_regions(whole[1], resumed[1])[:5] + [
+        f'uninterrupted bag: {p}' for p in whole_problems[:3]] + [
+        f'resumed bag: {p}' for p in resumed_problems[:3]]
+    if not out:
+        out = ['the regions differ only within 1e-9 (the last bits of floats)']
+    if whole[0] != resumed[0]:
+        out.insert(0, f'last tree at turn {whole[0]} uninterrupted, {resumed[0]} resumed')
+    return out
+
+
 def compare(whole_bag, child_bag):
     """Return the comparison of the uninterrupted run's turns with the resumed chain's."""
     whole = {int(t.index): t for t in RunBag(whole_bag).turns()}
@@ -221,23 +233,16 @@ def compare(whole_bag, child_bag):
     whole_problems, resumed_problems = [], []
     last_whole = RunBag(whole_bag).final_tree(whole_problems)
     last_resumed = chain[-1].final_tree(resumed_problems)
-    # What differs, and what the bags' tree messages said, so that a failure explains itself.
-    tree_differences = diff_regions(last_whole[1], last_resumed[1])[:5] + [
-        f'uninterrupted bag: {p}' for p in whole_problems[:3]] + [
-        f'resumed bag: {p}' for p in resumed_problems[:3]]
-    if not tree_differences:
-        tree_differences = ['the regions differ only within 1e-9 (the last bits of floats)']
-    if last_whole[0] != last_resumed[0]:
-        tree_differences.insert(0, f'last tree at turn {last_whole[0]} uninterrupted, '
-                                   f'{last_resumed[0]} resumed')
+    same_tree = last_whole[1] == last_resumed[1]
+    tree_differences = [] if same_tree else last_tree_differences(
+        last_whole, last_resumed, whole_problems, resumed_problems)
     return {'turns_uninterrupted': len(whole), 'turns_interrupted': len(resumed),
             'missing': sorted(set(whole) - set(resumed)),
             'extra': sorted(set(resumed) - set(whole)),
             'equal': len(set(whole) & set(resumed)) - len(different),
             'different': {str(k): v for k, v in list(different.items())[:20]},
             'different_count': len(different),
-            'last_tree_equal': last_whole[1] == last_resumed[1],
-            'last_tree_differences': [] if last_whole[1] == last_resumed[1] else tree_differences}
+            'last_tree_equal': same_tree, 'last_tree_differences': tree_differences}
 
 
 def main(argv=None):

@@ -22,21 +22,19 @@ import pathlib
 import sys
 
 from curiosity_bag.bag_reader import RunBag
+from curiosity_bringup.sweep_plan import finished_bag
 from curiosity_common.calibration import ece_if_calibrated
 from curiosity_common.topics import EVALUATION_TOPIC
 from grounding.evaluation import auroc, expected_calibration_error
 import numpy as np
-import yaml
 
 
 def finished_runs(folder):
-    """Return the run folders under folder whose experiment.yaml says it finished with a report."""
-    out = []
-    for meta in sorted(pathlib.Path(folder).rglob('experiment.yaml')):
-        result = yaml.safe_load(meta.read_text()) or {}
-        if result.get('report') and not result.get('error') and not result.get('interrupted'):
-            out.append((meta.parent, result))
-    return out
+    """Yield (arena, preset, bag) of the finished runs of a sweep folder (its runs/ layout)."""
+    for run in sorted(pathlib.Path(folder, 'runs').glob('*/*/s*')):
+        bag = finished_bag(run)
+        if bag is not None:
+            yield run.parent.parent.name, run.parent.name, bag
 
 
 def recorded_predictions(bag):
@@ -74,11 +72,9 @@ def main(argv=None):
     parser.add_argument('--markdown', type=pathlib.Path, help='also write the table here')
     args = parser.parse_args(argv)
     groups = {}
-    for bag, result in finished_runs(args.folder):
-        arena = pathlib.Path(str(result.get('layout') or 'paper_arena')).stem.split(' ')[0]
+    for arena, preset, bag in finished_runs(args.folder):
         try:
-            groups.setdefault((arena, result.get('preset')), []).append(
-                recorded_predictions(bag))
+            groups.setdefault((arena, preset), []).append(recorded_predictions(bag))
         except (OSError, ValueError) as exc:
             print(f'skipped: {exc}', file=sys.stderr)
     if not groups:
