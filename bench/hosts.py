@@ -106,15 +106,20 @@ class HostPair:
         """Return the other host's address."""
         return self.address['b' if host == 'a' else 'a']
 
-    def lose(self, percent):
-        """Drop percent % of the packets leaving either end of the veth (0: none)."""
+    def lose(self, percent, hook='ingress'):
+        """Drop percent % of the packets crossing the veth, either way (0: none)."""
+        # hook 'ingress' drops a packet as it arrives at the other end: the sender's stack sent
+        # it and learns nothing, as on a link that loses packets. 'egress' drops it as it
+        # leaves: the sender's own stack sees the failed send (as when its interface drops
+        # packets), and Linux TCP then ends a connection after tcp_retries2 (15) probes 0.5 s
+        # apart, about 8 s.
         for host, ns in self.names.items():
             _run('ip', 'netns', 'exec', ns, 'nft', 'delete', 'table', 'netdev', 'ccloss',
                  check=False)
             if percent <= 0:
                 continue
             verdict = 'drop' if percent >= 100 else f'numgen random mod 100 < {int(percent)} drop'
-            script = (f'table netdev ccloss {{\n chain egress {{\n  type filter hook egress '
+            script = (f'table netdev ccloss {{\n chain {hook} {{\n  type filter hook {hook} '
                       f'device {self.veth[host]} priority 0; policy accept;\n  {verdict}\n'
                       ' }\n}\n')
             made = subprocess.run(['ip', 'netns', 'exec', ns, 'nft', '-f', '-'], input=script,

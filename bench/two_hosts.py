@@ -5,7 +5,8 @@ Two hosts: experiment 2 with the bridge on one host and the rest on the other.
     source ros2_ws/setup.bash
     sudo -E python bench/two_hosts.py [--turns 100] [--seed 0] [--setups static_peers,subnet]
         [--conditions clean,loss1,loss5,outage5,outage30,restart] [--repeats 1]
-        [--transport default|LARGE_DATA|UDPv4|...] [--profile FILE] [--json FILE] [--keep DIR]
+        [--transport default|LARGE_DATA|UDPv4|...] [--profile FILE] [--drop-at ingress|egress]
+        [--json FILE] [--keep DIR]
 
 The two hosts are two network namespaces joined by one veth pair (bench/hosts.py: no route
 anywhere else, each host its own /dev/shm, so DDS between them crosses the veth as a LAN). Host
@@ -17,9 +18,13 @@ two hosts, compared turn by turn with the reference (bench/kill_resume.py's comp
 - setups: `static_peers` (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, ROS_STATIC_PEERS the other
   host; no multicast route, as where multicast is blocked), `subnet` (SUBNET, multicast on the
   veth), `discovery_server` (a Fast DDS discovery server on host b, ROS_DISCOVERY_SERVER on both);
-- conditions: `clean`; `loss1`, `loss5` (1 % or 5 % of the packets leaving either end dropped
-  by nftables); `outage5`, `outage30` (every packet dropped for 5 or 30 s after turn 30);
-  `restart` (the bridge SIGKILLed after turn 50 and started again 5 s later).
+- conditions: `clean`; `loss1`, `loss5` (1 % or 5 % of the packets crossing the veth either way
+  dropped by nftables); `outage5`, `outage30` (every packet dropped for 5 or 30 s after turn
+  30); `restart` (the bridge SIGKILLed after turn 50 and started again 5 s later);
+  `outage30_restart` (the 30 s outage, then the bridge restarted 15 s after it). Packets are
+  dropped as they arrive (`--drop-at ingress`, the default: a link that loses them, the sender
+  learns nothing) or as they leave (`egress`: the sender's own stack sees the failed sends, as
+  when its interface drops them).
 
 Prints one line per run: turns recorded, failed, equal to the one-host run, the loop's wall
 time (first to last turn) and what the nodes logged of waits and restarts; then the table. Needs
@@ -59,7 +64,10 @@ kill_resume = _load('kill_resume')
 SETUPS = ('static_peers', 'subnet', 'discovery_server')
 CONDITIONS = {'clean': {}, 'loss1': {'loss': 1}, 'loss5': {'loss': 5},
               'outage5': {'outage_s': 5.0}, 'outage30': {'outage_s': 30.0},
-              'restart': {'restart_down_s': 5.0}}
+              'restart': {'restart_down_s': 5.0},
+              # The remedy docs/two_hosts.md gives for a link that stays broken: a new bridge.
+              'outage30_restart': {'outage_s': 30.0, 'restart_after_outage_s': 15.0,
+                                   'restart_down_s': 5.0}}
 OUTAGE_AFTER, RESTART_AFTER = 30, 50
 ON_A = ('bridge',)
 ON_B = ('recorder', 'perception', 'curiosity')
@@ -110,7 +118,7 @@ def loop_seconds(log):
     return stamps[-1] - stamps[0], len(stamps)
 
 
-def run_once(plan, graph, condition, timeout_s=900.0):
+def run_once(plan, graph, condition, timeout_s=900.0, hook='ingress'):
     """Run plan on the graph under condition; return what the logs said."""
     planned = dict(commands(plan))
     events = {}
@@ -129,13 +137,16 @@ def run_once(plan, graph, condition, timeout_s=900.0):
             condition, timeout_s = {}, 0.1      # stop at once
         if condition.get('outage_s') or condition.get('restart_down_s'):
             after = OUTAGE_AFTER if condition.get('outage_s') else RESTART_AFTER
-            if graph.wait_for('curiosity', rf'turn {after}/', timeout_s, curiosity):
+            # A turn line, or its failure's (a graph that never got a goal through).
+            if graph.wait_for('curiosity', rf'turn {after}(/| failed)', timeout_s, curiosity):
                 if condition.get('outage_s'):
-                    graph.pair.lose(100)
+                    graph.pair.lose(100, hook)
                     events['outage_at'] = time.time()
                     time.sleep(condition['outage_s'])
-                    graph.pair.lose(condition.get('loss', 0))
-                else:
+                    graph.pair.lose(condition.get('loss', 0), hook)
+                    if condition.get('restart_down_s'):
+                        time.sleep(condition['restart_after_outage_s'])
+                if condition.get('restart_down_s'):
                     graph.kill('bridge')
                     events['bridge_killed_at'] = time.time()
                     time.sleep(condition['restart_down_s'])
@@ -213,6 +224,8 @@ def main(argv=None):
                         help="FASTDDS_BUILTIN_TRANSPORTS on both hosts ('default': unset)")
     parser.add_argument('--profile', default='',
                         help="Fast DDS profile file on both hosts (default: setup.bash's)")
+    parser.add_argument('--drop-at', choices=('ingress', 'egress'), default='ingress',
+                        help='where nftables drops lost packets (default: as they arrive)')
     parser.add_argument('--domain-id', type=int, default=None)
     parser.add_argument('--run-timeout', type=float, default=900.0,
                         help='seconds a run may take before it is stopped (default 900)')
@@ -267,11 +280,11 @@ def run_setup(args, out, params, base, setup, name, repeat, reference):
                 for host in 'ab'}
         if setup == 'discovery_server':
             envs['start_server'] = server_argv(pair)
-        pair.lose(condition.get('loss', 0))
+        pair.lose(condition.get('loss', 0), args.drop_at)
         before = pair.bytes_crossed()
         started = time.monotonic()
         events = run_once(plan, TwoHostGraph(pair, envs, folder / 'logs'), condition,
-                          args.run_timeout)
+                          args.run_timeout, args.drop_at)
         after = pair.bytes_crossed()
     row = {'setup': setup, 'condition': name, 'repeat': repeat,
            'wall_s': round(time.monotonic() - started, 1),
@@ -288,7 +301,7 @@ def print_table(rows, reference_s, args):
     """Print the Markdown table: medians over the repeats."""
     print()
     print(f'{args.turns} turns of {args.preset}, seed {args.seed}; one host: loop '
-          f'{reference_s:.2f} s; transport {args.transport}'
+          f'{reference_s:.2f} s; transport {args.transport}; packets dropped at {args.drop_at}'
           + (f', profile {args.profile}' if args.profile else ''))
     print('| setup | condition | runs | recorded | failed | equal to one host | loop s (median) '
           '| x one host | x clean link |')

@@ -11,8 +11,10 @@ every /curiosity/turn, /curiosity/interest_tree and /curiosity/interest_tree_upd
 serialised, one JSON line each.
 The frame returned by the bridge carries the goal's rotation in header.frame_id; perception
 turns it into a vector: a fixed 'cat' prototype near +55 deg, -1s (nothing seen) elsewhere.
---drop-goal N leaves the Nth goal unanswered (a time-out), --nan N gives the Nth observation a
-NaN, --fail-perception N makes the Nth perception answer success false (all 1-based).
+--drop-goal N leaves the Nth goal unanswered (a time-out), --empty-result N aborts the Nth with
+an empty result and no error (as rclpy answers for a goal it does not know), --nan N gives the
+Nth observation a NaN, --fail-perception N makes the Nth perception answer success false (all
+1-based).
 
 play: publishes a recorded file's messages again, in order, as a bag player would.
 """
@@ -81,6 +83,9 @@ class FakeRobot(Node):
         if number == self.args.drop_goal:
             await self._later(self.args.drop_seconds)   # longer than the node's time-out
         result = ExecuteMotion.Result(error_code=ExecuteMotion.Result.ERROR_NONE)
+        if number == self.args.empty_result:
+            handle.abort()
+            return result
         result.executed = handle.request.command
         result.frame.header.frame_id = repr(handle.request.command.rotation_deg)
         result.frame.width, result.frame.height, result.frame.encoding = 4, 3, 'rgb8'
@@ -155,6 +160,7 @@ def main():
     parser.add_argument('--drop-goal', type=int, default=0)
     parser.add_argument('--drop-seconds', type=float, default=3.0)
     parser.add_argument('--nan', type=int, default=0)
+    parser.add_argument('--empty-result', type=int, default=0)
     parser.add_argument('--fail-perception', type=int, default=0)
     args = parser.parse_args()
     # Ctrl-C is Python's KeyboardInterrupt here, not rclpy's handler: rclpy 7.1's spin() misses

@@ -40,7 +40,8 @@ def test_live_loop_then_replay(ros_env, tmp_path):
     try:
         procs.append(subprocess.Popen(
             [sys.executable, str(PEERS), 'robot', '--record', str(record), '--drop-goal', '3',
-             '--drop-seconds', '8', '--nan', '5', '--fail-perception', '7'],
+             '--drop-seconds', '8', '--nan', '5', '--fail-perception', '7',
+             '--empty-result', '9'],
             env=ros_env, stdout=peers_log.open('w'), stderr=subprocess.STDOUT))
         assert _wait_for(peers_log, 'fake robot up', 20), peers_log.read_text()
         procs.append(subprocess.Popen(
@@ -51,7 +52,7 @@ def test_live_loop_then_replay(ros_env, tmp_path):
             env=ros_env, stdout=live_log.open('w'), stderr=subprocess.STDOUT))
         # A condition, not a time: 40 s ran out on a busy machine (two make tests beside a
         # benchmark) while `ros2 run` was still importing.
-        assert _wait_for(live_log, rf'{TURNS} turns done \(3 failed\)', 180), \
+        assert _wait_for(live_log, rf'{TURNS} turns done \(4 failed\)', 180), \
             live_log.read_text()
         # It exits by itself after its turns (no signal while Python finalises: exit -2).
         live_codes = [procs[1].wait(timeout=60)]
@@ -76,8 +77,13 @@ def test_live_loop_then_replay(ros_env, tmp_path):
     assert 'observed_vector: [1] is nan' in turns[5].status_message
     assert statuses[7] == Turn.STATUS_PERCEPTION_FAILED
     assert 'empty image' in turns[7].status_message
+    # Goal 9 (turn 8) gets an empty result, aborted without an error: no motion, so nothing
+    # goes to perception (whose answer would be 'empty image'); with no retry, a time-out.
+    assert statuses[8] == Turn.STATUS_MOTION_TIMEOUT
+    assert turns[8].status_message == 'no motion result within 4 s (1 tries)'
+    assert 'turn 8: the bridge answered with no result (goal status aborted)' in text
     ok = [t for t in turns if t.status == Turn.STATUS_OK]
-    assert len(ok) == TURNS - 3
+    assert len(ok) == TURNS - 4
     for turn in ok:
         assert turn.seed == 3 and len(turn.observed_vector) == len(turn.predicted_vector) == 8
         assert 0.0 < turn.competence <= 1.0

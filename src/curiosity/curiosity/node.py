@@ -32,6 +32,7 @@ import json
 import threading
 import time
 
+from action_msgs.msg import GoalStatus
 from curiosity.messages import tree_message, tree_update_message, turn_message
 from curiosity.parameters import agent_config, agent_specs, declare
 from curiosity_common.discovery import discovery_settings, what_to_check
@@ -65,6 +66,10 @@ from sensor_msgs.msg import Image
 ACK_TIMEOUT_S = 10.0
 # What placing the robot (/cozmo/set_pose) came to.
 PLACED, NOT_NOW, CANNOT = 'placed', 'not now', 'cannot'
+GOAL_STATUS_NAMES = {GoalStatus.STATUS_UNKNOWN: 'unknown to the bridge',
+                     GoalStatus.STATUS_ABORTED: 'aborted', GoalStatus.STATUS_CANCELED: 'canceled'}
+# Turns in a row with no goal accepted, while the bridge is discovered, before saying so.
+STUCK_LINK_TURNS = 3
 
 
 def progress_line(count, turns, record):
@@ -324,6 +329,7 @@ class CuriosityNode(Node):
                     slow = self._slow_turns.check(record)
                     if slow:
                         self.get_logger().warning(slow)
+                    self._check_link(record)
                 done += 1
             if not self._stop.is_set():
                 self.get_logger().info(
@@ -333,6 +339,20 @@ class CuriosityNode(Node):
         except Exception as error:  # noqa: B902 - a shutdown mid-wait must not print a trace
             if not self._stop.is_set() and rclpy.ok():
                 self.get_logger().error(f'turn loop stopped: {error!r}')
+
+    def _check_link(self, record):
+        """Say it once per streak when a bridge that is discovered accepts no goal."""
+        if (self.loop.unaccepted_in_a_row != STUCK_LINK_TURNS
+                or not self._motion.server_is_ready()):
+            return
+        self.get_logger().error(
+            f'turn {record.index}: {STUCK_LINK_TURNS} turns in a row without a goal accepted '
+            f'by the bridge, whose action {EXECUTE_MOTION_ACTION} is still discovered '
+            f'({discovery_settings(self.context.get_domain_id())}). The link may be down, or '
+            'broken for good: across hosts over TCP (ros2_ws/fastdds_profile_large_data.xml), '
+            'Fast DDS 2.14 does not reconnect after an outage in which a host dropped its own '
+            'packets (docs/two_hosts.md, outages and restarts). If the link is up, start the '
+            'bridge again (Ctrl-C, then the same ros2 run): this run goes on from where it is.')
 
     def _log_turn(self, count, record):
         every = self.get_parameter('log_every_n_turns').value
@@ -450,6 +470,15 @@ class CuriosityNode(Node):
             handle.cancel_goal_async()
             raise NoResult()
         answer = result.result().result
+        status = result.result().status
+        if (status != GoalStatus.STATUS_SUCCEEDED
+                and answer.error_code == ExecuteMotion.Result.ERROR_NONE):
+            # Not a motion: rclpy's server answers a result request for a goal it does not
+            # know (seen after an outage) with status unknown and an empty result (no frame).
+            # The try counts as no result.
+            self.get_logger().warning(f'turn {turn_index}: the bridge answered with no result '
+                                      f'(goal status {GOAL_STATUS_NAMES.get(status, status)})')
+            raise NoResult()
         if answer.error_code != ExecuteMotion.Result.ERROR_NONE:
             raise TurnFailed(Turn.STATUS_MOTION_FAILED,
                              f'bridge error {answer.error_code}: {answer.error_msg}',

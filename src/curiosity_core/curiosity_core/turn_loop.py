@@ -37,9 +37,10 @@ from curiosity_core.agent import InvalidObservation
 class TurnFailed(Exception):
     """A turn could not be completed; carries the Turn status and a message."""
 
-    def __init__(self, status, message, motion=None):
+    def __init__(self, status, message, motion=None, unaccepted=False):
         super().__init__(message)
         self.status, self.motion = status, motion     # motion: the failed motion's result
+        self.unaccepted = unaccepted                  # no try's goal was accepted
 
 
 class NotAccepted(Exception):
@@ -98,6 +99,9 @@ class TurnLoop:
         self.action_timeout_s, self.service_timeout_s = action_timeout_s, service_timeout_s
         self.stopping, self.clock = stopping, clock
         self.failed = 0
+        # Turns in a row that failed with no goal accepted: a bridge that is discovered but
+        # never answers (a broken link) shows as a streak; one slow turn does not.
+        self.unaccepted_in_a_row = 0
 
     def turn(self):
         """Run one turn; return its TurnRecord, or None when the loop was stopped inside it."""
@@ -112,6 +116,7 @@ class TurnLoop:
             record.predicted_vector = proposal.prediction.tolist()
         started = self.clock()
         record.final_pose = self.pose
+        unaccepted = False
         try:
             record.motion = self.execute(proposal.goal, record.index)
             record.final_pose = record.motion.final_pose
@@ -135,11 +140,13 @@ class TurnLoop:
             if self.stopping():
                 return None
             self.failed += 1
+            unaccepted = failure.unaccepted
             record.status, record.status_message = failure.status, str(failure)
             if failure.motion is not None:
                 record.final_pose = failure.motion.final_pose
         record.region_count = len(self.agent.tree.leaves)
         self.pose = record.final_pose
+        self.unaccepted_in_a_row = self.unaccepted_in_a_row + 1 if unaccepted else 0
         return record
 
     def execute(self, goal, turn_index=None):
@@ -167,6 +174,7 @@ class TurnLoop:
         # Say which wait ran out: the goal's acceptance (service time-out) or its result.
         if unaccepted == tries:
             reason = f'the bridge did not accept the goal within {self.service_timeout_s:g} s'
+            raise TurnFailed(STATUS_MOTION_TIMEOUT, f'{reason} ({tries} tries)', unaccepted=True)
         elif unaccepted:
             reason = (f'no motion result within {self.action_timeout_s:g} s ({unaccepted} '
                       f'goals not accepted within {self.service_timeout_s:g} s)')

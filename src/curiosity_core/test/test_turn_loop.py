@@ -93,6 +93,16 @@ def test_a_goal_not_accepted_is_sent_again_then_the_turn_times_out():
     assert loop.turn().status == STATUS_OK                   # the loop goes on
 
 
+def test_turns_in_a_row_with_no_goal_accepted_are_counted_and_any_other_turn_resets():
+    # The node says so after a few: a bridge discovered but never reached is a broken link.
+    world = World(motions=[NotAccepted()] * 4 + ['ok', NoResult(), NoResult(),
+                                                 NotAccepted(), NoResult()])
+    loop = _loop(world, retries=1)
+    streaks = [(loop.turn(), loop.unaccepted_in_a_row)[1] for _ in range(5)]
+    # Two unaccepted turns, an ok one; a turn with no result; one not accepted then no result.
+    assert streaks == [1, 2, 0, 0, 0]
+
+
 def test_the_time_out_message_says_which_wait_ran_out():
     record = _loop(World(motions=[NoResult(), NoResult()])).turn()
     assert record.status_message == 'no motion result within 4 s (2 tries)'
