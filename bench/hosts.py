@@ -50,13 +50,14 @@ def _run(*argv, check=True):
 class HostPair:
     """Hosts 'a' and 'b' (addresses .1 and .2 of a /24 on the veth); a context manager."""
 
-    def __init__(self, multicast=True, tag=None):
+    def __init__(self, multicast=True, tag=None, tcp_rto_min_ms=None):
         tag = tag or f'{os.getpid() % 100000}'
         self.names = {'a': f'cc{tag}a', 'b': f'cc{tag}b'}
         self.veth = {'a': f'cc{tag}va', 'b': f'cc{tag}vb'}
         octet = 1 + os.getpid() % 250
         self.address = {'a': SUBNET.format(octet, 1), 'b': SUBNET.format(octet, 2)}
         self.multicast = multicast
+        self.tcp_rto_min_ms = tcp_rto_min_ms      # None: the kernel's (200 ms)
         self._folder = None
         self._mounts = {}
         self._made = []
@@ -88,6 +89,10 @@ class HostPair:
             _run('ip', '-n', ns, 'link', 'set', 'lo', 'up')
             _run('ip', '-n', ns, 'addr', 'add', f'{self.address[host]}/24', 'dev', dev)
             _run('ip', '-n', ns, 'link', 'set', dev, 'up')
+            if self.tcp_rto_min_ms is not None:
+                # Per namespace (Linux 6.11+); on older kernels `ip route ... rto_min` does it.
+                _run('ip', 'netns', 'exec', ns, 'sysctl', '-q', '-w',
+                     f'net.ipv4.tcp_rto_min_us={int(self.tcp_rto_min_ms * 1000)}')
             if self.multicast:
                 # Multicast goes out on the veth only (there is no default route).
                 _run('ip', '-n', ns, 'route', 'add', '224.0.0.0/4', 'dev', dev)

@@ -61,7 +61,7 @@ def _load(name):
 hosts = _load('hosts')
 kill_resume = _load('kill_resume')
 
-SETUPS = ('static_peers', 'subnet', 'discovery_server')
+SETUPS = ('static_peers', 'subnet', 'discovery_server', 'discovery_server_tcp')
 CONDITIONS = {'clean': {}, 'loss1': {'loss': 1}, 'loss5': {'loss': 5},
               'outage5': {'outage_s': 5.0}, 'outage30': {'outage_s': 30.0},
               'restart': {'restart_down_s': 5.0},
@@ -71,7 +71,7 @@ CONDITIONS = {'clean': {}, 'loss1': {'loss': 1}, 'loss5': {'loss': 5},
 OUTAGE_AFTER, RESTART_AFTER = 30, 50
 ON_A = ('bridge',)
 ON_B = ('recorder', 'perception', 'curiosity')
-DS_PORT = 11811
+DS_PORT, DS_TCP_PORT = 11811, 42100
 START_TIMEOUT_S = 90.0     # start-up and discovery across the hosts
 STAMP = re.compile(r'\[(\d+\.\d+)\] \[curiosity\]: turn (\d+)/')
 
@@ -88,6 +88,9 @@ def host_env(base, pair, host, setup, transport, profile):
     elif setup == 'discovery_server':
         env.update(ROS_AUTOMATIC_DISCOVERY_RANGE='SUBNET',
                    ROS_DISCOVERY_SERVER=f"{pair.address['b']}:{DS_PORT}")
+    elif setup == 'discovery_server_tcp':
+        env.update(ROS_AUTOMATIC_DISCOVERY_RANGE='SUBNET',
+                   ROS_DISCOVERY_SERVER=f"TCPv4:[{pair.address['b']}]:{DS_TCP_PORT}")
     if transport != 'default':
         env['FASTDDS_BUILTIN_TRANSPORTS'] = transport
     # The profile setup.bash would export for this setup, unless one is named.
@@ -205,9 +208,11 @@ def one_host(args, out, params, base):
     return plan.bag, loop_seconds(graph.log('curiosity'))[0]
 
 
-def server_argv(pair):
+def server_argv(pair, tcp=False):
     """Return the command of a Fast DDS discovery server on host b."""
     script = HERE.parent / 'ros2_ws' / 'discovery_server.sh'
+    if tcp:
+        return ['bash', str(script), '--tcp', pair.address['b'], str(DS_TCP_PORT)]
     return ['bash', str(script), pair.address['b'], str(DS_PORT)]
 
 
@@ -226,6 +231,9 @@ def main(argv=None):
                         help="Fast DDS profile file on both hosts (default: setup.bash's)")
     parser.add_argument('--drop-at', choices=('ingress', 'egress'), default='ingress',
                         help='where nftables drops lost packets (default: as they arrive)')
+    parser.add_argument('--tcp-rto-min-ms', type=float, default=None,
+                        help="both hosts' minimum TCP retransmission time-out (default: the "
+                             "kernel's, 200 ms)")
     parser.add_argument('--domain-id', type=int, default=None)
     parser.add_argument('--run-timeout', type=float, default=900.0,
                         help='seconds a run may take before it is stopped (default 900)')
@@ -275,11 +283,12 @@ def run_setup(args, out, params, base, setup, name, repeat, reference):
     folder = out / setup / f'{name}-{repeat}'
     plan = make_plan(args.preset, args.seed, args.turns, folder, params,
                      run_id=f'{args.preset}_s{args.seed}_{setup}_{name}_{repeat}')
-    with hosts.HostPair(multicast=setup != 'static_peers') as pair:
+    with hosts.HostPair(multicast=setup != 'static_peers',
+                        tcp_rto_min_ms=args.tcp_rto_min_ms) as pair:
         envs = {host: host_env(base, pair, host, setup, args.transport, args.profile)
                 for host in 'ab'}
-        if setup == 'discovery_server':
-            envs['start_server'] = server_argv(pair)
+        if setup.startswith('discovery_server'):
+            envs['start_server'] = server_argv(pair, tcp=setup.endswith('_tcp'))
         pair.lose(condition.get('loss', 0), args.drop_at)
         before = pair.bytes_crossed()
         started = time.monotonic()
@@ -302,6 +311,7 @@ def print_table(rows, reference_s, args):
     print()
     print(f'{args.turns} turns of {args.preset}, seed {args.seed}; one host: loop '
           f'{reference_s:.2f} s; transport {args.transport}; packets dropped at {args.drop_at}'
+          + (f'; TCP minimum RTO {args.tcp_rto_min_ms:g} ms' if args.tcp_rto_min_ms else '')
           + (f', profile {args.profile}' if args.profile else ''))
     print('| setup | condition | runs | recorded | failed | equal to one host | loop s (median) '
           '| x one host | x clean link |')

@@ -85,11 +85,13 @@ elif [ "${ROS_AUTOMATIC_DISCOVERY_RANGE:-SUBNET}" != LOCALHOST ] \
 fi
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-0}"
 # Our Fast DDS profile (faster announcements: see the file); when discovery reaches other hosts
-# by static peers or SUBNET, its variant with the LARGE_DATA transports (TCP between hosts; not
-# with a discovery server, through which such nodes never found each other). A user's own
-# profile wins; sourcing again after changing the discovery settings switches between ours.
+# by static peers, SUBNET or a TCP discovery server (TCPv4:[address]:port), its variant with the
+# LARGE_DATA transports (TCP between hosts; not with a UDP discovery server, through which such
+# nodes never found each other). A user's own profile wins; sourcing again after changing the
+# discovery settings switches between ours.
 _cc_profile="$_cc_ws/fastdds_profile.xml"
-if [ "$_cc_wide" = 1 ] && [ -z "${ROS_DISCOVERY_SERVER:-}" ]; then
+if [ "$_cc_wide" = 1 ] && { [ -z "${ROS_DISCOVERY_SERVER:-}" ] \
+    || [ "${ROS_DISCOVERY_SERVER#TCPv4:}" != "$ROS_DISCOVERY_SERVER" ]; }; then
   _cc_profile="$_cc_ws/fastdds_profile_large_data.xml"
 fi
 case "${FASTRTPS_DEFAULT_PROFILES_FILE:-}" in

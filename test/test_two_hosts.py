@@ -44,20 +44,23 @@ def test_a_run_across_two_hosts_records_the_one_host_runs_turns(ros_env, tmp_pat
     assert not set(row['namespaces']) & set(left.split()), f'namespaces left behind: {left}'
 
 
-def test_the_discovery_server_script_starts_a_server(tmp_path):
+@pytest.mark.parametrize('tcp', [False, True])
+def test_the_discovery_server_script_starts_a_server(tmp_path, tcp):
     # The wheels' server binary has no library path of its own: the script gives it one.
     log = tmp_path / 'server.log'
-    port = str(21000 + DOMAIN_ID)
+    port = str((22000 if tcp else 21000) + DOMAIN_ID)
     with log.open('w') as out:
         server = subprocess.Popen(['bash', str(ROOT / 'ros2_ws' / 'discovery_server.sh'),
-                                   '127.0.0.1', port], stdout=out, stderr=subprocess.STDOUT,
+                                   *(['--tcp'] if tcp else []), '127.0.0.1', port],
+                                  stdout=out, stderr=subprocess.STDOUT,
                                   start_new_session=True)
     try:
         deadline = time.monotonic() + 60
         while 'Server is running' not in log.read_text() and server.poll() is None:
             assert time.monotonic() < deadline, log.read_text()
             time.sleep(0.1)
-        assert f'UDPv4:[127.0.0.1]:{port}' in log.read_text(), log.read_text()
+        kind = 'TCPv4' if tcp else 'UDPv4'
+        assert f'{kind}:[127.0.0.1]:{port}' in log.read_text(), log.read_text()
     finally:
         os.killpg(server.pid, signal.SIGINT)
         server.wait(timeout=30)

@@ -153,6 +153,20 @@ def test_setup_bash_keeps_a_setting_given_on_the_source_line():
             env['ROS_DOMAIN_ID']) == ('SUBNET', '10.0.0.2', '7')
 
 
+@pytest.mark.parametrize('settings, profile', [
+    ({}, 'fastdds_profile.xml'),
+    ({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'ROS_STATIC_PEERS': '10.0.0.2'},
+     'fastdds_profile_large_data.xml'),
+    ({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'}, 'fastdds_profile_large_data.xml'),
+    ({'ROS_DISCOVERY_SERVER': '10.0.0.2:11811'}, 'fastdds_profile.xml'),
+    ({'ROS_DISCOVERY_SERVER': 'TCPv4:[10.0.0.2]:42100'}, 'fastdds_profile_large_data.xml'),
+])
+def test_setup_bash_picks_the_profile_for_the_discovery_settings(settings, profile):
+    # TCP between hosts (LARGE_DATA) where discovery reaches them, except with a UDP server.
+    out = _fresh_shell('source ros2_ws/setup.bash && env', **settings)
+    assert _env_of(out)['FASTRTPS_DEFAULT_PROFILES_FILE'] == str(ROOT / 'ros2_ws' / profile)
+
+
 def test_setup_bash_widens_discovery_only_on_purpose():
     out = _fresh_shell('source ros2_ws/setup.bash && echo $ROS_AUTOMATIC_DISCOVERY_RANGE',
                        ROS_AUTOMATIC_DISCOVERY_RANGE='SUBNET', CURIOSITY_KEEP_DISCOVERY='1')
