@@ -155,6 +155,14 @@ CHECKS = {
         TWO_HOSTS_BENCH + ' (--setups discovery_server)',
     'bash ros2_ws/discovery_server.sh 192.168.1.30':
         'test/test_two_hosts.py::test_the_discovery_server_script_starts_a_server',
+    'bash ros2_ws/discovery_server.sh --tcp 192.168.1.30':
+        'test/test_two_hosts.py::test_the_discovery_server_script_starts_a_server',
+    'export ROS_DISCOVERY_SERVER="TCPv4:[192.168.1.30]:42100"':
+        TWO_HOSTS_BENCH + ' (--setups discovery_server_tcp); the profile it gives is '
+        'test/test_workspace.py::test_setup_bash_picks_the_profile_for_the_discovery_settings',
+    'sudo sysctl -w net.ipv4.tcp_rto_min_us=10000':
+        'not run: changes the host; bench/two_hosts.py --tcp-rto-min-ms sets it in its own '
+        'namespaces',
     'ros2 run curiosity curiosity':
         'test/test_workspace.py::test_curiosity_without_its_peers_says_which_domain_it_waits_on',
     'ros2 topic echo /cozmo/pose --once':
@@ -163,8 +171,12 @@ CHECKS = {
     'clean,loss1,loss5 --repeats 3': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
     'outage5,outage30,restart': TWO_HOSTS_BENCH_RUN,
-    'python bench/two_hosts.py --turns 100 --setups discovery_server --conditions '
-    'clean,loss1,loss5,outage5': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
+    'clean,loss1,loss5 --repeats 3 --tcp-rto-min-ms 10': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups static_peers --conditions '
+    'outage30,outage30_restart --drop-at egress': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups discovery_server_tcp --conditions '
+    'clean,loss1,loss5 --repeats 3': TWO_HOSTS_BENCH_RUN,
     # docs/workspace.md
     'python test/turn_digest.py bags/<its run> > test/reference/experiment2_s0_300.json':
         'test/test_reference_run.py (the digest it compares with)',
