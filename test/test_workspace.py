@@ -434,8 +434,8 @@ ROSDEP_KEYS = {
 }
 # The ROS 2 packages they use (a Jazzy install has each as ros-jazzy-<name>).
 ROS_PACKAGES = {
-    'ament_cmake', 'ament_flake8', 'ament_index_python', 'ament_pep257', 'builtin_interfaces',
-    'rcl_interfaces', 'rclpy', 'ros2launch', 'rosidl_default_generators',
+    'action_msgs', 'ament_cmake', 'ament_flake8', 'ament_index_python', 'ament_pep257',
+    'builtin_interfaces', 'rcl_interfaces', 'rclpy', 'ros2launch', 'rosidl_default_generators',
     'rosidl_default_runtime', 'sensor_msgs', 'std_msgs', 'std_srvs',
 }
 

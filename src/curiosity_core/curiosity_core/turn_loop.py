@@ -173,9 +173,9 @@ class TurnLoop:
         unaccepted += rejected
         # Say which wait ran out: the goal's acceptance (service time-out) or its result.
         if unaccepted == tries:
-            reason = f'the bridge did not accept the goal within {self.service_timeout_s:g} s'
-            raise TurnFailed(STATUS_MOTION_TIMEOUT, f'{reason} ({tries} tries)', unaccepted=True)
-        elif unaccepted:
+            raise TurnFailed(STATUS_MOTION_TIMEOUT, 'the bridge did not accept the goal within '
+                             f'{self.service_timeout_s:g} s ({tries} tries)', unaccepted=True)
+        if unaccepted:
             reason = (f'no motion result within {self.action_timeout_s:g} s ({unaccepted} '
                       f'goals not accepted within {self.service_timeout_s:g} s)')
         else:
