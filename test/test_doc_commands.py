@@ -175,6 +175,8 @@ CHECKS = {
     'clean,loss1,loss5 --repeats 3 --tcp-rto-min-ms 10': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups static_peers --conditions '
     'outage30,outage30_restart --drop-at egress': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
+    'outage30 --repeats 3': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups discovery_server_tcp --conditions '
     'clean,loss1,loss5 --repeats 3': TWO_HOSTS_BENCH_RUN,
     # docs/workspace.md
