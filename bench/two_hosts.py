@@ -17,7 +17,8 @@ two hosts, compared turn by turn with the reference (bench/kill_resume.py's comp
 
 - setups: `static_peers` (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, ROS_STATIC_PEERS the other
   host; no multicast route, as where multicast is blocked), `subnet` (SUBNET, multicast on the
-  veth), `discovery_server` (a Fast DDS discovery server on host b, ROS_DISCOVERY_SERVER on both);
+  veth), `discovery_server` (a Fast DDS discovery server on host b, ROS_DISCOVERY_SERVER on both),
+  `discovery_server_tcp` (the same over TCP: ROS_DISCOVERY_SERVER=TCPv4:[b]:42100);
 - conditions: `clean`; `loss1`, `loss5` (1 % or 5 % of the packets crossing the veth either way
   dropped by nftables); `outage5`, `outage30` (every packet dropped for 5 or 30 s after turn
   30); `restart` (the bridge SIGKILLed after turn 50 and started again 5 s later);

@@ -16,10 +16,10 @@ if [ "${1:-}" = --tcp ]; then tcp=1; shift; fi
 address="${1:-0.0.0.0}"
 if [ "$tcp" = 1 ]; then port="${2:-42100}"; else port="${2:-11811}"; fi
 if [ "$tcp" = 1 ]; then
-  listen=(-t "$address" -q "$port")
+  listen=(--tcp-address "$address" --tcp-port "$port")
   client="TCPv4:[<this host's address>]:$port"
 else
-  listen=(-l "$address" -p "$port")
+  listen=(--udp-address "$address" --udp-port "$port")
   client="<this host's address>:$port"
 fi
 if [ "$(cut -d' ' -f1 "$VENV/.ros-mode" 2>/dev/null)" = system ] && command -v fastdds >/dev/null; then
