@@ -129,7 +129,9 @@ def run_once(plan, graph, condition, timeout_s=900.0, hook='ingress'):
     verbose = ['-p', 'log_every_n_turns:=1', '-p', 'wait_for_turn_subscribers:=1']
     try:
         if 'start_server' in graph.envs:
-            graph.start_on('b', 'discovery_server', graph.envs['start_server'])
+            server = graph.start_on('b', 'discovery_server', graph.envs['start_server'])
+            # The nodes start once it listens, as a user starts it first.
+            graph.wait_for('discovery_server', 'Server is running', 30, server)
         for name in ON_A:
             graph.start_on('a', name, planned[name])
         for name in ON_B[:-1]:
