@@ -179,6 +179,10 @@ CHECKS = {
     'outage30 --repeats 3': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups discovery_server_tcp --conditions '
     'clean,loss1,loss5 --repeats 3': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups discovery_server_tcp --conditions '
+    'clean,loss5 --repeats 3 --tcp-rto-min-ms 10': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups static_peers,subnet,discovery_server_tcp '
+    '--conditions clean --repeats 8': TWO_HOSTS_BENCH_RUN,
     # docs/workspace.md
     'python test/turn_digest.py bags/<its run> > test/reference/experiment2_s0_300.json':
         'test/test_reference_run.py (the digest it compares with)',
