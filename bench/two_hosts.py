@@ -47,6 +47,7 @@ import time
 
 from curiosity_bag.bag_reader import RunBag
 from curiosity_bringup.experiment_plan import commands, make_plan
+from curiosity_common.discovery import LOCAL_PROFILE, WIDE_PROFILE
 
 HERE = pathlib.Path(__file__).resolve().parent
 
@@ -97,8 +98,7 @@ def host_env(base, pair, host, setup, transport, profile):
     # The profile setup.bash would export for this setup, unless one is named.
     workspace = HERE.parent / 'ros2_ws'
     env['FASTRTPS_DEFAULT_PROFILES_FILE'] = str(profile or workspace / (
-        'fastdds_profile.xml' if setup == 'discovery_server'
-        else 'fastdds_profile_large_data.xml'))
+        LOCAL_PROFILE if setup == 'discovery_server' else WIDE_PROFILE))
     return env
 
 

@@ -14,11 +14,12 @@ VENV="$(dirname "$WS")/.venv"
 tcp=0
 if [ "${1:-}" = --tcp ]; then tcp=1; shift; fi
 address="${1:-0.0.0.0}"
-if [ "$tcp" = 1 ]; then port="${2:-42100}"; else port="${2:-11811}"; fi
 if [ "$tcp" = 1 ]; then
+  port="${2:-42100}"
   listen=(--tcp-address "$address" --tcp-port "$port")
   client="TCPv4:[<this host's address>]:$port"
 else
+  port="${2:-11811}"
   listen=(--udp-address "$address" --udp-port "$port")
   client="<this host's address>:$port"
 fi
