@@ -75,6 +75,8 @@ def perception_label(experiment):
         parts.append('positional')
     if params.get('nothing_seen') == 'embed_frame':
         parts.append('embed_frame')
+    if params.get('view_layout') in (True, 'true'):
+        parts.append('layout')
     return '+'.join(parts) or 'paper'
 
 

@@ -9,6 +9,7 @@
   ros__parameters:
     positional_features: true
     nothing_seen: embed_frame
+    view_layout: true
 /wac:
   ros__parameters:
     scale_features: true

@@ -37,7 +37,7 @@ RECORDERS = ('node', 'bag')
 NODES = ('recorder', 'wac', 'bridge', 'perception', 'curiosity')
 # The options of ours (experiment2_grounding), chosen by a sweep on development seeds:
 # docs/grounding.md says which sweep and what each option gave.
-OUR_PERCEPTION = {'positional_features': True, 'nothing_seen': 'embed_frame'}
+OUR_PERCEPTION = {'positional_features': True, 'nothing_seen': 'embed_frame', 'view_layout': True}
 # negative_ratio 50: up to 50 negatives a positive, so a category of 6 or more exemplars learns
 # against every exemplar of every other category (a run has ~300), the paper's as many as its own.
 OUR_WAC = {'scale_features': True, 'negatives': 'all', 'negative_ratio': 50.0,

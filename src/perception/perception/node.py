@@ -84,6 +84,9 @@ PARAMETERS = {
                      "paper's), 'embed_frame' = the embedding of the whole frame (+ zeros for "
                      'the positional features); object_present stays false',
                      {'additional_constraints': 'one of: ' + ', '.join(NOTHING_SEEN_RULES)}),
+    'view_layout': (False, "append the view's layout, the whole frame as a 16 x 12 colour "
+                    'thumbnail (576 values in [0, 1]), to every vector but the all -1 one (ours, '
+                    "not the paper's)", {}),
     'live': (False, f'follow {CAMERA_TOPIC} and publish every perceived frame on '
              f'{LIVE_OBSERVATION_TOPIC} (newest frame first, the rest dropped)', {}),
     'attach_frame': (False, 'live mode: copy the source frame into each Observation', {}),
@@ -133,7 +136,8 @@ class PerceptionNode(Node):
             f"perception up: detector '{config.detector}', embedder '{config.embedder}' "
             f'({self._perception.dimension}-d), positional features '
             f"{'on' if config.positional_features else 'off'}, nothing seen "
-            f"'{config.nothing_seen}', device {config.device}; serving "
+            f"'{config.nothing_seen}', view layout {'on' if config.view_layout else 'off'}, "
+            f'device {config.device}; serving '
             f'{PERCEIVE_SERVICE}; {mode}')
 
     def _warm_up(self):

@@ -18,6 +18,9 @@ Two options, both off by default so that the paper's presets keep their vectors 
   values of it, as the paper's [-1] * 519. 'embed_frame': the embedder's vector of the whole
   frame (the view itself is the crop), followed by NO_BOX_FEATURES (zeros) where the vector has
   the "+"; see `Perception.embed_empty_view` for why the curiosity core stays sound with it.
+- `view_layout` (ours): the view's layout, a 16 x 12 colour thumbnail of the whole frame
+  (perception.view_layout), follows every vector that is not the all -1 one: LAYOUT_FEATURES
+  values more. It tells apart views that an embedder's pooled features see alike.
 """
 
 from dataclasses import dataclass, field, fields
@@ -27,6 +30,7 @@ from curiosity_common.nothing_seen import is_nothing_seen, nothing_seen_vector
 import numpy as np
 from perception.detection import from_box
 from perception.positional import NO_BOX_FEATURES, position_features
+from perception.view_layout import LAYOUT_FEATURES, view_layout
 
 DETECTORS = ('threshold', 'sam', 'yolo')
 EMBEDDERS = ('efficientnet', 'clip', 'dinov2', 'presence')
@@ -59,6 +63,7 @@ class PerceptionConfig:
     dinov2_model: str = ''
     positional_features: bool = False       # append the box's 7 positional features (the "+")
     nothing_seen: str = 'paper'             # no object: 'paper' (-1s) or 'embed_frame'
+    view_layout: bool = False               # append the frame's 16 x 12 colour thumbnail
 
     @classmethod
     def names(cls):
@@ -131,12 +136,23 @@ def check_nothing_seen(rule, embedder):
                          'or an image embedder')
 
 
-class Perception:
-    """One detector, one embedder, and the two options of the module doc."""
+def check_view_layout(flag, embedder):
+    """Raise ValueError naming the parameter if ``view_layout`` is on for 'presence'."""
+    if flag and embedder == 'presence':
+        # Its one value says "an object or not"; a thumbnail would make it an image embedder.
+        raise ValueError("parameter 'view_layout' is true but embedder 'presence' gives no "
+                         'image features; use view_layout:=false or an image embedder')
 
-    def __init__(self, detector, embedder, positional_features=False, nothing_seen='paper'):
+
+class Perception:
+    """One detector, one embedder, and the options of the module doc."""
+
+    def __init__(self, detector, embedder, positional_features=False, nothing_seen='paper',
+                 view_layout=False):
         """Keep the two back-ends and the options; raises ValueError for a bad option."""
         check_nothing_seen(nothing_seen, embedder.name)
+        check_view_layout(view_layout, embedder.name)
+        self.view_layout = bool(view_layout)
         self.detector = detector
         self.embedder = embedder
         self.nothing_seen = nothing_seen
@@ -161,19 +177,23 @@ class Perception:
         check_device(config.device)
         if config.device != 'cpu' and needs_torch(config):
             torch_device(config.device)   # fail before loading anything
+        check_view_layout(config.view_layout, config.embedder)   # before loading anything
         return cls(make_detector(config), make_embedder(config), config.positional_features,
-                   config.nothing_seen)
+                   config.nothing_seen, config.view_layout)
 
     @property
     def dimension(self):
-        """Return the length of every vector this pipeline gives (+ 7 with positional)."""
-        return self.embedder.dimension + (len(NO_BOX_FEATURES) if self._append_position else 0)
+        """Return the length of every vector this pipeline gives (+ 7 with positional, ...)."""
+        return (self.embedder.dimension + (len(NO_BOX_FEATURES) if self._append_position else 0)
+                + (LAYOUT_FEATURES if self.view_layout else 0))
 
     def embed_object(self, frame, detection):
         """Return the vector of an isolated object: the embedding (+ its box's 7 features)."""
         vector = self.embedder.embed(frame, detection)
         if self._append_position:
             vector = np.concatenate([vector, position_features(detection.box, frame.shape)])
+        if self.view_layout:
+            vector = np.concatenate([vector, view_layout(frame)])
         return vector.astype(np.float32, copy=False)
 
     def embed_empty_view(self, frame):
@@ -203,6 +223,8 @@ class Perception:
             vector = np.concatenate([vector, NO_BOX_FEATURES])
         elif self._has_position:   # clip: its last 7 are the whole frame's box, not "no box"
             vector = np.concatenate([vector[:-len(NO_BOX_FEATURES)], NO_BOX_FEATURES])
+        if self.view_layout:
+            vector = np.concatenate([vector, view_layout(frame)])
         vector = vector.astype(np.float32, copy=False)
         if is_nothing_seen(vector):
             raise ValueError(f"embedder '{self.embedder.name}' embedded an empty view as the "

@@ -50,6 +50,7 @@ def _node(*parameters, **kwargs):
     ('efficientnet_runtime:=tf', "perception: parameter 'efficientnet_runtime' is 'tf'; "
                                  "expected one of ('onnx', 'torch')"),
     ('onnx_threads:=-1', 'onnx_threads'),
+    ('view_layout:=true', "parameter 'view_layout' is true but embedder 'presence'"),
 ])
 def test_a_bad_value_stops_the_node_with_exit_code_2(parameter, message):
     proc = _node('embedder:=presence', parameter)
@@ -77,8 +78,8 @@ def test_the_start_up_line_reports_both_options():
                 break
         up = [line for line in lines if 'perception up' in line]
         assert up, ''.join(lines)
-        assert "embedder 'presence' (8-d), positional features on, nothing seen 'paper'" \
-            in up[0], up[0]
+        assert "embedder 'presence' (8-d), positional features on, nothing seen 'paper', " \
+            'view layout off' in up[0], up[0]
         proc.send_signal(signal.SIGINT)
         out, _ = proc.communicate(timeout=20)
         assert proc.returncode == 0, ''.join(lines) + out
