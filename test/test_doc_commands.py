@@ -113,6 +113,12 @@ CHECKS = {
     'scale+all+cal,scale+rings+cal': 'not run: needs the development runs (seeds 100-102, '
                                      'minutes each); src/grounding/test/test_wac_options.py '
                                      'tests the options',
+    'python bench/perception_options.py DEV_RUNS_FOLDER --variants ours,ours+layout,ours+gray,'
+    'ours+context': 'not run: needs the development runs (seeds 100-102, minutes each); '
+                    'src/perception/test/test_view_layout.py tests the option it screens',
+    'ros2 run curiosity_bringup sweep --presets experiment2_grounding --seeds 100-102 --arenas all '
+    '--turns 300 --out DEV_LAYOUT_FOLDER --jobs 2':
+        LONG + 'src/curiosity_bringup/test/test_sweep_smoke.py',
     'python bench/pooled_calibration.py sweeps/grounding':
         'not run: needs the sweep above (31 min); test/test_pooled_calibration.py tests the '
         'pooling',
