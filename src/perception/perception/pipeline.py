@@ -7,7 +7,7 @@ parameters); `perceive` runs them. The torch back-ends are imported only when ch
 threshold + presence needs no torch, and neither does the default
 threshold + efficientnet (its ONNX runtime); `needs_torch` says which configurations do.
 
-Two options, both off by default so that the paper's presets keep their vectors bit for bit:
+Three options, all off by default so that the paper's presets keep their vectors bit for bit:
 
 - `positional_features`: the embedder's vector is followed by the 7 positional features of the
   object's box (perception.positional: width, height, centre x, centre y, left, top, area, each
