@@ -23,10 +23,15 @@ runs (docs/grounding.md). Variants:
 - ours+layout: and view_layout, the 16 x 12 colour thumbnail of the frame (our preset)
 - ours+gray: ours, then a 16 x 12 grey thumbnail instead (192 values)
 - ours+context: ours, then the embedding of the whole frame (1280 values), objects or not
+- ours+layout32: ours, then a 32 x 24 colour thumbnail instead (2304 values)
+- ours+layout@tree0.5, @tree0.25, @tree0: our preset's vectors, the thumbnail multiplied by
+  0.5, 0.25 or 0 in the vectors the tree's variance-of-cosine split sees; WAC gets them as
+  recorded (it standardises every feature, so a weight would not change what it sees)
 
 Prints, per (arena, variant), the mean over the bags of exact and same-object accuracy, ECE,
 AUROC right vs wrong and the "nothing seen" share sent to an object category, and the mean over
-the arenas with objects.
+the arenas with objects; then, per variant, where those "nothing seen" exemplars went: to their
+own category (a region of the tree whose majority is an object) or to another one.
 """
 
 import argparse
@@ -41,6 +46,7 @@ sys.path[:] = [p for p in sys.path if pathlib.Path(p or '.').resolve() != BENCH]
 
 from curiosity_bag.bag_reader import RunBag  # noqa: E402
 from curiosity_bringup.experiment_plan import OUR_WAC  # noqa: E402
+from curiosity_common.ground_truth import NONE  # noqa: E402
 from curiosity_common.status import STATUS_OK  # noqa: E402
 from curiosity_common.topics import FRAME_TOPIC, GROUND_TRUTH_TOPIC, TURN_TOPIC  # noqa: E402
 from curiosity_core.interest_tree import diff_regions, InterestTree  # noqa: E402
@@ -51,13 +57,16 @@ import numpy as np  # noqa: E402
 from perception.detection import from_box  # noqa: E402
 from perception.frames import decode_frame  # noqa: E402
 from perception.pipeline import Perception, PerceptionConfig  # noqa: E402
-from perception.view_layout import LAYOUT_SIZE  # noqa: E402
+from perception.view_layout import LAYOUT_FEATURES, LAYOUT_SIZE  # noqa: E402
 import yaml  # noqa: E402
 
 sys.path.append(str(BENCH))
 from wac_options import find_bags, METRICS, perception_label  # noqa: E402, I100
 
-VARIANTS = ('paper', 'ours', 'ours+layout', 'ours+gray', 'ours+context')
+TREE_WEIGHTS = {'ours+layout@tree0.5': 0.5, 'ours+layout@tree0.25': 0.25,
+                'ours+layout@tree0': 0.0}
+VARIANTS = ('paper', 'ours', 'ours+layout', 'ours+gray', 'ours+context',
+            'ours+layout32') + tuple(TREE_WEIGHTS)
 # The variant that a bag's own perception options are (bench/wac_options.perception_label).
 RECORDED_AS = {'paper': 'paper', 'positional+embed_frame': 'ours',
                'positional+embed_frame+layout': 'ours+layout'}
@@ -110,12 +119,17 @@ def pipelines():
 
 def vectors(variant, frame, perception):
     """Return the vector of one frame under a variant."""
+    if variant in TREE_WEIGHTS:
+        variant = 'ours+layout'             # the weight is applied to the tree's copy (main)
     if variant in perception:
         return perception[variant].perceive(frame).vector
     vector = perception['ours'].perceive(frame).vector
     if variant == 'ours+gray':
         grey = cv2.cvtColor(frame, cv2.COLOR_RGB2GRAY)
         extra = cv2.resize(grey, LAYOUT_SIZE, interpolation=cv2.INTER_AREA).ravel() / 255.0
+    elif variant == 'ours+layout32':
+        extra = cv2.resize(np.ascontiguousarray(frame), (32, 24),
+                           interpolation=cv2.INTER_AREA).ravel() / 255.0
     else:
         height, width = frame.shape[:2]
         extra = perception['ours'].embedder.embed(frame, from_box(frame, 0, 0, width, height,
@@ -123,13 +137,18 @@ def vectors(variant, frame, perception):
     return np.concatenate([vector, extra]).astype(np.float32)
 
 
-def evaluate(seed, rows, truths, matrix):
-    """Rebuild experiment 2's tree over the vectors; return (WAC's metrics on it, its regions)."""
+def evaluate(seed, rows, truths, matrix, tree_matrix=None):
+    """
+    Rebuild experiment 2's tree over the vectors; return (WAC's metrics on it, its regions).
+
+    tree_matrix: the vectors the tree's split sees, where they differ from WAC's (matrix).
+    """
     config = preset_config('experiment2')
+    seen = matrix if tree_matrix is None else tree_matrix
     tree = InterestTree(config.motor_low, config.motor_high, config.max_points_per_region,
                         config.max_depth,
                         config.progress_window, split_rule=config.split_rule,
-                        vectors_of=lambda points: matrix[points])
+                        vectors_of=lambda points: seen[points])
     grounder = Grounder(GroundingParameters(seed=seed, **OUR_WAC))
     for k, (index, goal, competence, _, frame_index) in enumerate(rows):
         tree.add(goal, competence, index)
@@ -137,8 +156,14 @@ def evaluate(seed, rows, truths, matrix):
     for truth in truths:
         grounder.add_ground_truth(*truth)
     grounder.set_tree(tree.regions(), rows[-1][0])
-    evaluation = grounder.evaluate().to_dict()
-    return {m: evaluation.get(m) for m in METRICS}, tree.regions()
+    result = grounder.evaluate()
+    evaluation = result.to_dict()
+    metrics = {m: evaluation.get(m) for m in METRICS}
+    strays = [r for r in result.predictions if r.exemplar_object == NONE
+              and r.predicted_object not in (None, NONE)]
+    metrics['nothing_seen_to_own'] = sum(r.actual == r.predicted for r in strays)
+    metrics['nothing_seen_to_other'] = len(strays) - metrics['nothing_seen_to_own']
+    return metrics, tree.regions()
 
 
 def mean(values):
@@ -166,7 +191,11 @@ def main(argv=None):
         seed, arena, rows, truths, recorded, tree = read_bag(bag)
         for variant in variants:
             matrix = np.array([vectors(variant, r[3], perception) for r in rows], np.float64)
-            metrics, regions = evaluate(seed, rows, truths, matrix)
+            tree_matrix = None
+            if variant in TREE_WEIGHTS:
+                tree_matrix = matrix.copy()
+                tree_matrix[:, -LAYOUT_FEATURES:] *= TREE_WEIGHTS[variant]
+            metrics, regions = evaluate(seed, rows, truths, matrix, tree_matrix)
             if variant == recorded and tree is not None:
                 # The bag's own options must give back its own tree, or the screen is wrong.
                 differences = diff_regions(tree[1], regions)
@@ -190,6 +219,14 @@ def main(argv=None):
             cells = [mean([r[m] for r in members]) for m in METRICS]
             print(f'| {arena} | {variant} | {len(members)} | '
                   + ' | '.join('n/a' if c is None else f'{c:.3f}' for c in cells) + ' |')
+    print()
+    for variant in variants:
+        members = [r for r in results if r['variant'] == variant and r['arena'] != 'empty_arena']
+        own = sum(r['nothing_seen_to_own'] for r in members)
+        other = sum(r['nothing_seen_to_other'] for r in members)
+        print(f'{variant}: "nothing seen" held-out exemplars sent to an object category, over '
+              f'the arenas with objects: {own + other}, {own} to their own category, {other} to '
+              'another')
     return 0
 
 
