@@ -36,6 +36,13 @@ def _one_torch_thread():
 
 
 @pytest.fixture(scope='session')
+def efficientnet():
+    """Return the default embedder, EfficientNet-Lite0 (its weights ship in a package)."""
+    from perception.efficientnet import EfficientNetEmbedder
+    return EfficientNetEmbedder()
+
+
+@pytest.fixture(scope='session')
 def models(tmp_path_factory):
     """Return a folder with tiny clip/, clip_vision_only/, dinov2/ checkpoints."""
     pytest.importorskip('torch', reason=NO_MODELS)

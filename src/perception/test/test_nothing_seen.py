@@ -14,12 +14,6 @@ import pytest
 UNIFORM = (0, 127, 128, 200, 255)       # grey levels of frames of one colour
 
 
-@pytest.fixture(scope='module')
-def efficientnet():
-    from perception.efficientnet import EfficientNetEmbedder
-    return EfficientNetEmbedder()
-
-
 def cosine(a, b):
     return float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)))
 

@@ -1,41 +1,19 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """The `positional_features` option: the "+" of CLIP+ appended to any embedder's vector."""
 
+from box_detector import BoxDetector
 import numpy as np
 from perception.clip import ClipEmbedder
-from perception.detection import from_box
 from perception.pipeline import Perception, PerceptionConfig
 from perception.positional import NO_BOX_FEATURES, POSITION_FEATURES, position_features
 from perception.presence import PresenceEmbedder
 from perception.synthetic import arena_frame
-import pytest
 
 FRAME_SHAPE = (240, 320, 3)
 # Box (x=32, y=48, w=64, h=96) in a 320x240 frame: width 64/320, height 96/240, centre
 # (32 + 32)/320 and (48 + 48)/240, left 32/320, top 48/240, area 64 * 96 / (320 * 240).
 BOX = (32, 48, 64, 96)
 BOX_FEATURES = np.array([0.2, 0.4, 0.2, 0.4, 0.1, 0.2, 0.08], np.float32)
-
-
-class BoxDetector:
-    """Always isolates BOX, or nothing when ``box`` is None."""
-
-    name = 'box'
-
-    def __init__(self, box=BOX):
-        self.box = box
-
-    def detect(self, frame):
-        if self.box is None:
-            return None
-        x, y, w, h = self.box
-        return from_box(frame, x, y, x + w, y + h, 1.0)
-
-
-@pytest.fixture(scope='module')
-def efficientnet():
-    from perception.efficientnet import EfficientNetEmbedder
-    return EfficientNetEmbedder()
 
 
 def test_the_seven_features_of_a_box_are_exact_and_in_the_documented_order():
@@ -50,7 +28,7 @@ def test_the_seven_features_of_a_box_are_exact_and_in_the_documented_order():
 
 def test_the_option_appends_the_box_features_to_the_embedders_vector():
     frame = np.full(FRAME_SHAPE, 220, np.uint8)
-    perception = Perception(BoxDetector(), PresenceEmbedder(), positional_features=True)
+    perception = Perception(BoxDetector(BOX), PresenceEmbedder(), positional_features=True)
     assert perception.dimension == 1 + 7
     percept = perception.perceive(frame)
     assert percept.object_present and percept.detection.box == BOX

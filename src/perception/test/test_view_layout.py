@@ -1,8 +1,8 @@
 # Copyright 2026 The Curious Cozmo authors. SPDX-License-Identifier: Apache-2.0
 """The `view_layout` option: the frame's 16 x 12 colour thumbnail after every vector."""
 
+from box_detector import BoxDetector
 import numpy as np
-from perception.detection import from_box
 from perception.pipeline import Perception, PerceptionConfig
 from perception.positional import NO_BOX_FEATURES, position_features
 from perception.presence import PresenceEmbedder
@@ -13,27 +13,6 @@ import pytest
 
 FRAME_SHAPE = (240, 320, 3)
 BOX = (40, 60, 80, 40)
-
-
-class BoxDetector:
-    """Always isolates ``box``, or nothing when it is None."""
-
-    name = 'box'
-
-    def __init__(self, box=BOX):
-        self.box = box
-
-    def detect(self, frame):
-        if self.box is None:
-            return None
-        x, y, w, h = self.box
-        return from_box(frame, x, y, x + w, y + h, 1.0)
-
-
-@pytest.fixture(scope='module')
-def efficientnet():
-    from perception.efficientnet import EfficientNetEmbedder
-    return EfficientNetEmbedder()
 
 
 def blocks_frame():
@@ -60,8 +39,8 @@ def test_the_thumbnail_is_each_cells_mean_colour_row_by_row_from_the_top_left():
 
 def test_the_option_appends_it_to_an_objects_vector_after_the_box_features(efficientnet):
     frame = blocks_frame()
-    plain = Perception(BoxDetector(), efficientnet, positional_features=True)
-    both = Perception(BoxDetector(), efficientnet, positional_features=True, view_layout=True)
+    plain = Perception(BoxDetector(BOX), efficientnet, positional_features=True)
+    both = Perception(BoxDetector(BOX), efficientnet, positional_features=True, view_layout=True)
     assert (plain.dimension, both.dimension) == (1287, 1287 + 576)
     vector = both.perceive(frame).vector
     assert vector.shape == (1863,) and vector.dtype == np.float32
