@@ -27,6 +27,11 @@ runs (docs/grounding.md). Variants:
 - ours+layout@tree0.5, @tree0.25, @tree0: our preset's vectors, the thumbnail multiplied by
   0.5, 0.25 or 0 in the vectors the tree's variance-of-cosine split sees; WAC gets them as
   recorded (it standardises every feature, so a weight would not change what it sees)
+- ours+layout@pos20: the same, the 7 positional features multiplied by 20 in the split's
+  vectors instead (their norm, about 1, then near the embedding's and the thumbnail's, ~15)
+- ours+layout@empty-1: the split sees the paper's all -1 vector for every view without an
+  isolated object (the curiosity core's own rule for it), WAC the embedded view; a recorded
+  run would need both vectors in its turns
 
 Prints, per (arena, variant), the mean over the bags of exact and same-object accuracy, ECE,
 AUROC right vs wrong and the "nothing seen" share sent to an object category, and the mean over
@@ -57,16 +62,20 @@ import numpy as np  # noqa: E402
 from perception.detection import from_box  # noqa: E402
 from perception.frames import decode_frame  # noqa: E402
 from perception.pipeline import Perception, PerceptionConfig  # noqa: E402
+from perception.positional import NO_BOX_FEATURES  # noqa: E402
 from perception.view_layout import LAYOUT_FEATURES, LAYOUT_SIZE  # noqa: E402
 import yaml  # noqa: E402
 
 sys.path.append(str(BENCH))
 from wac_options import find_bags, METRICS, perception_label  # noqa: E402, I100
 
-TREE_WEIGHTS = {'ours+layout@tree0.5': 0.5, 'ours+layout@tree0.25': 0.25,
-                'ours+layout@tree0': 0.0}
+# What the tree's split sees instead of WAC's vectors: (thumbnail weight, positional weight,
+# all -1 for views without an object).
+TREE_VIEWS = {'ours+layout@tree0.5': (0.5, 1, False), 'ours+layout@tree0.25': (0.25, 1, False),
+              'ours+layout@tree0': (0.0, 1, False), 'ours+layout@pos20': (1, 20, False),
+              'ours+layout@empty-1': (1, 1, True)}
 VARIANTS = ('paper', 'ours', 'ours+layout', 'ours+gray', 'ours+context',
-            'ours+layout32') + tuple(TREE_WEIGHTS)
+            'ours+layout32') + tuple(TREE_VIEWS)
 # The variant that a bag's own perception options are (bench/wac_options.perception_label).
 RECORDED_AS = {'paper': 'paper', 'positional+embed_frame': 'ours',
                'positional+embed_frame+layout': 'ours+layout'}
@@ -119,8 +128,8 @@ def pipelines():
 
 def vectors(variant, frame, perception):
     """Return the vector of one frame under a variant."""
-    if variant in TREE_WEIGHTS:
-        variant = 'ours+layout'             # the weight is applied to the tree's copy (main)
+    if variant in TREE_VIEWS:
+        variant = 'ours+layout'             # tree_view makes the tree's copy
     if variant in perception:
         return perception[variant].perceive(frame).vector
     vector = perception['ours'].perceive(frame).vector
@@ -135,6 +144,17 @@ def vectors(variant, frame, perception):
         extra = perception['ours'].embedder.embed(frame, from_box(frame, 0, 0, width, height,
                                                                   0.0))
     return np.concatenate([vector, extra]).astype(np.float32)
+
+
+def tree_view(matrix, layout_weight, position_weight, empty_as_paper):
+    """Return what the split sees of our preset's vectors (rows: embedding, box, thumbnail)."""
+    seen = matrix.copy()
+    box = slice(-LAYOUT_FEATURES - len(NO_BOX_FEATURES), -LAYOUT_FEATURES)
+    seen[:, -LAYOUT_FEATURES:] *= layout_weight
+    seen[:, box] *= position_weight
+    if empty_as_paper:
+        seen[~np.any(matrix[:, box] != 0, axis=1)] = -1.0     # no box: zeros (NO_BOX_FEATURES)
+    return seen
 
 
 def evaluate(seed, rows, truths, matrix, tree_matrix=None):
@@ -191,10 +211,8 @@ def main(argv=None):
         seed, arena, rows, truths, recorded, tree = read_bag(bag)
         for variant in variants:
             matrix = np.array([vectors(variant, r[3], perception) for r in rows], np.float64)
-            tree_matrix = None
-            if variant in TREE_WEIGHTS:
-                tree_matrix = matrix.copy()
-                tree_matrix[:, -LAYOUT_FEATURES:] *= TREE_WEIGHTS[variant]
+            tree_matrix = tree_view(matrix, *TREE_VIEWS[variant]) if variant in TREE_VIEWS \
+                else None
             metrics, regions = evaluate(seed, rows, truths, matrix, tree_matrix)
             if variant == recorded and tree is not None:
                 # The bag's own options must give back its own tree, or the screen is wrong.

@@ -117,11 +117,11 @@ CHECKS = {
     'ours+context': 'not run: needs the development runs (seeds 100-102, minutes each); '
                     'src/perception/test/test_view_layout.py tests the option it screens',
     'python bench/perception_options.py DEV_LAYOUT_FOLDER/runs --variants ours+layout,'
-    'ours+layout32,ours+layout@tree0.25,ours+layout@tree0':
+    'ours+layout32,ours+layout@tree0.25,ours+layout@tree0,ours+layout@pos20,ours+layout@empty-1':
         'not run: needs the recorded development runs (seeds 100-102, 10 minutes); '
         'src/perception/test/test_view_layout.py tests the option it screens',
-    'ros2 run curiosity_bringup sweep --presets experiment2_grounding --seeds 100-102 --arenas all '
-    '--turns 300 --out DEV_LAYOUT_FOLDER --jobs 2':
+    'ros2 run curiosity_bringup sweep --presets experiment2_grounding --seeds 100-102 '
+    '--arenas all --turns 300 --out DEV_LAYOUT_FOLDER --jobs 2':
         LONG + 'src/curiosity_bringup/test/test_sweep_smoke.py',
     'python bench/pooled_calibration.py sweeps/grounding':
         'not run: needs the sweep above (31 min); test/test_pooled_calibration.py tests the '
