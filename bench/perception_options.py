@@ -78,7 +78,8 @@ VARIANTS = ('paper', 'ours', 'ours+layout', 'ours+gray', 'ours+context',
             'ours+layout32') + tuple(TREE_VIEWS)
 # The variant that a bag's own perception options are (bench/wac_options.perception_label).
 RECORDED_AS = {'paper': 'paper', 'positional+embed_frame': 'ours',
-               'positional+embed_frame+layout': 'ours+layout'}
+               'positional+embed_frame+layout': 'ours+layout',
+               'positional+embed_frame+layout+pos20': 'ours+layout@pos20'}
 
 
 def read_bag(bag):

@@ -77,6 +77,9 @@ def perception_label(experiment):
         parts.append('embed_frame')
     if params.get('view_layout') in (True, 'true'):
         parts.append('layout')
+    weight = float(params.get('positional_weight', 1.0))
+    if weight != 1.0:
+        parts.append(f'pos{weight:g}')
     return '+'.join(parts) or 'paper'
 
 

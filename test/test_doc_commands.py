@@ -120,6 +120,12 @@ CHECKS = {
     'ours+layout32,ours+layout@tree0.25,ours+layout@tree0,ours+layout@pos20,ours+layout@empty-1':
         'not run: needs the recorded development runs (seeds 100-102, 10 minutes); '
         'src/perception/test/test_view_layout.py tests the option it screens',
+    'for run in {paper_arena,many_objects,other_bearings,photo_objects,close_pair,near_wall,'
+    'empty_arena}-{100,101,102}; do ros2 run curiosity_bringup experiment --preset '
+    'experiment2_grounding --layout ${run%-*} --seed ${run##*-} --out DEV_POS20_FOLDER/'
+    '${run%-*} --set perception.positional_weight=20.0; done':
+        'not run: 21 runs of 300 turns (7 minutes two at a time); ' + ARENA_RUN + ' runs one '
+        'arena, src/perception/test/test_positional.py tests the weight',
     'ros2 run curiosity_bringup sweep --presets experiment2_grounding --seeds 100-102 '
     '--arenas all --turns 300 --out DEV_LAYOUT_FOLDER --jobs 2':
         LONG + 'src/curiosity_bringup/test/test_sweep_smoke.py',

@@ -28,7 +28,8 @@ import numpy as np
 from perception.detection import from_box
 from perception.frames import decode_frame, FrameError
 from perception.pipeline import (DETECTORS, EFFICIENTNET_RUNTIMES, EMBEDDERS, needs_torch,
-                                 NOTHING_SEEN_RULES, Perception, PerceptionConfig)
+                                 NOTHING_SEEN_RULES, Perception, PerceptionConfig,
+                                 POSITIONAL_WEIGHT_RANGE)
 from perception.positional import POSITION_FEATURES
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.exceptions import ParameterException
@@ -87,6 +88,11 @@ PARAMETERS = {
     'view_layout': (False, "append the view's layout, the whole frame as a 16 x 12 colour "
                     'thumbnail (576 values in [0, 1]), to every vector but the all -1 one (ours, '
                     "not the paper's)", {}),
+    'positional_weight': (1.0, 'the 7 positional features multiplied by it, so that the box '
+                          "counts in the curiosity core's cosines as much as the embedding "
+                          '(norms ~1 and ~15); WAC with scale_features sees the same up to '
+                          "rounding; needs positional_features (ours, not the paper's)",
+                          {'floating_point_range': float_range(*POSITIONAL_WEIGHT_RANGE)}),
     'live': (False, f'follow {CAMERA_TOPIC} and publish every perceived frame on '
              f'{LIVE_OBSERVATION_TOPIC} (newest frame first, the rest dropped)', {}),
     'attach_frame': (False, 'live mode: copy the source frame into each Observation', {}),
@@ -135,9 +141,10 @@ class PerceptionNode(Node):
         self.get_logger().info(
             f"perception up: detector '{config.detector}', embedder '{config.embedder}' "
             f'({self._perception.dimension}-d), positional features '
-            f"{'on' if config.positional_features else 'off'}, nothing seen "
-            f"'{config.nothing_seen}', view layout {'on' if config.view_layout else 'off'}, "
-            f'device {config.device}; serving '
+            f"{'on' if config.positional_features else 'off'}"
+            + (f' (x {config.positional_weight:g})' if config.positional_weight != 1.0 else '')
+            + f", nothing seen '{config.nothing_seen}', view layout "
+            f"{'on' if config.view_layout else 'off'}, device {config.device}; serving "
             f'{PERCEIVE_SERVICE}; {mode}')
 
     def _warm_up(self):

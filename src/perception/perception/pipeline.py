@@ -7,7 +7,8 @@ parameters); `perceive` runs them. The torch back-ends are imported only when ch
 threshold + presence needs no torch, and neither does the default
 threshold + efficientnet (its ONNX runtime); `needs_torch` says which configurations do.
 
-Three options, all off by default so that the paper's presets keep their vectors bit for bit:
+Three options, all off by default so that the paper's presets keep their vectors bit for bit
+(and a weight, 1 by default):
 
 - `positional_features`: the embedder's vector is followed by the 7 positional features of the
   object's box (perception.positional: width, height, centre x, centre y, left, top, area, each
@@ -21,6 +22,10 @@ Three options, all off by default so that the paper's presets keep their vectors
 - `view_layout` (ours): the view's layout, a 16 x 12 colour thumbnail of the whole frame
   (perception.view_layout), follows every vector that is not the all -1 one: LAYOUT_FEATURES
   values more. It tells apart views that an embedder's pooled features see alike.
+- `positional_weight` (ours): the 7 positional features multiplied by it. Their norm is about 1
+  against ~15 for an embedding, so in the curiosity core's cosines (competence, the split) the
+  box barely counts; a weight makes it count. WAC with `scale_features` standardises every
+  feature, so it sees the same, up to rounding.
 """
 
 from dataclasses import dataclass, field, fields
@@ -33,6 +38,7 @@ from perception.positional import NO_BOX_FEATURES, position_features
 from perception.view_layout import LAYOUT_FEATURES, view_layout
 
 DETECTORS = ('threshold', 'sam', 'yolo')
+POSITIONAL_WEIGHT_RANGE = (1.0, 100.0)
 EMBEDDERS = ('efficientnet', 'clip', 'dinov2', 'presence')
 NOTHING_SEEN_RULES = ('paper', 'embed_frame')
 EFFICIENTNET_RUNTIMES = ('onnx', 'torch')
@@ -64,6 +70,7 @@ class PerceptionConfig:
     positional_features: bool = False       # append the box's 7 positional features (the "+")
     nothing_seen: str = 'paper'             # no object: 'paper' (-1s) or 'embed_frame'
     view_layout: bool = False               # append the frame's 16 x 12 colour thumbnail
+    positional_weight: float = 1.0          # the 7 positional features multiplied by it
 
     @classmethod
     def names(cls):
@@ -136,6 +143,17 @@ def check_nothing_seen(rule, embedder):
                          'or an image embedder')
 
 
+def check_positional_weight(weight, has_position):
+    """Raise ValueError naming the parameter if the weight is bad or weighs nothing."""
+    if not isinstance(weight, (int, float)) or not POSITIONAL_WEIGHT_RANGE[0] <= weight <= \
+            POSITIONAL_WEIGHT_RANGE[1]:
+        raise ValueError(f"parameter 'positional_weight' is {weight!r}; expected a number in "
+                         f'[{POSITIONAL_WEIGHT_RANGE[0]}, {POSITIONAL_WEIGHT_RANGE[1]}]')
+    if weight != 1.0 and not has_position:
+        raise ValueError(f"parameter 'positional_weight' is {weight} but the vectors have no "
+                         'positional features; set positional_features:=true (or use clip)')
+
+
 def check_view_layout(flag, embedder):
     """Raise ValueError naming the parameter if ``view_layout`` is on for 'presence'."""
     if flag and embedder == 'presence':
@@ -148,7 +166,7 @@ class Perception:
     """One detector, one embedder, and the options of the module doc."""
 
     def __init__(self, detector, embedder, positional_features=False, nothing_seen='paper',
-                 view_layout=False):
+                 view_layout=False, positional_weight=1.0):
         """Keep the two back-ends and the options; raises ValueError for a bad option."""
         check_nothing_seen(nothing_seen, embedder.name)
         check_view_layout(view_layout, embedder.name)
@@ -161,6 +179,8 @@ class Perception:
         self._append_position = self.positional_features and not getattr(
             embedder, 'positional', False)
         self._has_position = self._append_position or getattr(embedder, 'positional', False)
+        check_positional_weight(positional_weight, self._has_position)
+        self.positional_weight = float(positional_weight)
 
     @classmethod
     def from_config(cls, config):
@@ -178,8 +198,10 @@ class Perception:
         if config.device != 'cpu' and needs_torch(config):
             torch_device(config.device)   # fail before loading anything
         check_view_layout(config.view_layout, config.embedder)   # before loading anything
+        check_positional_weight(config.positional_weight,
+                                config.positional_features or config.embedder == 'clip')
         return cls(make_detector(config), make_embedder(config), config.positional_features,
-                   config.nothing_seen, config.view_layout)
+                   config.nothing_seen, config.view_layout, config.positional_weight)
 
     @property
     def dimension(self):
@@ -192,6 +214,9 @@ class Perception:
         vector = self.embedder.embed(frame, detection)
         if self._append_position:
             vector = np.concatenate([vector, position_features(detection.box, frame.shape)])
+        if self.positional_weight != 1.0:        # the last 7 are the box's (appended or clip's)
+            vector = np.asarray(vector, np.float32).copy()
+            vector[-len(NO_BOX_FEATURES):] *= np.float32(self.positional_weight)
         if self.view_layout:
             vector = np.concatenate([vector, view_layout(frame)])
         return vector.astype(np.float32, copy=False)

@@ -51,6 +51,9 @@ def _node(*parameters, **kwargs):
                                  "expected one of ('onnx', 'torch')"),
     ('onnx_threads:=-1', 'onnx_threads'),
     ('view_layout:=true', "parameter 'view_layout' is true but embedder 'presence'"),
+    ('positional_weight:=20.0', "parameter 'positional_weight' is 20.0 but the vectors have no "
+                                'positional features'),
+    ('positional_weight:=0.5', 'positional_weight'),
 ])
 def test_a_bad_value_stops_the_node_with_exit_code_2(parameter, message):
     proc = _node('embedder:=presence', parameter)
@@ -65,7 +68,7 @@ def test_a_bad_value_stops_the_node_with_exit_code_2(parameter, message):
 
 
 def test_the_start_up_line_reports_both_options():
-    proc = _node('embedder:=presence', 'positional_features:=true')
+    proc = _node('embedder:=presence', 'positional_features:=true', 'positional_weight:=20.0')
     lines = []
     try:
         deadline = time.monotonic() + UP_TIMEOUT_S
@@ -78,8 +81,8 @@ def test_the_start_up_line_reports_both_options():
                 break
         up = [line for line in lines if 'perception up' in line]
         assert up, ''.join(lines)
-        assert "embedder 'presence' (8-d), positional features on, nothing seen 'paper', " \
-            'view layout off' in up[0], up[0]
+        assert "embedder 'presence' (8-d), positional features on (x 20), nothing seen " \
+            "'paper', view layout off" in up[0], up[0]
         proc.send_signal(signal.SIGINT)
         out, _ = proc.communicate(timeout=20)
         assert proc.returncode == 0, ''.join(lines) + out

@@ -8,6 +8,7 @@ from perception.pipeline import Perception, PerceptionConfig
 from perception.positional import NO_BOX_FEATURES, POSITION_FEATURES, position_features
 from perception.presence import PresenceEmbedder
 from perception.synthetic import arena_frame
+import pytest
 
 FRAME_SHAPE = (240, 320, 3)
 # Box (x=32, y=48, w=64, h=96) in a 320x240 frame: width 64/320, height 96/240, centre
@@ -92,3 +93,32 @@ def test_the_option_is_a_parameter_of_the_config():
     assert percept.object_present and percept.vector[0] == 1.0
     assert np.array_equal(percept.vector[1:],
                           position_features(percept.detection.box, frame.shape))
+
+
+def test_a_positional_weight_multiplies_the_seven_features_and_nothing_else(efficientnet):
+    frame = arena_frame(np.random.default_rng(5))[0]
+    plain = Perception(BoxDetector(BOX), efficientnet, positional_features=True,
+                       view_layout=True).perceive(frame).vector
+    weighted = Perception(BoxDetector(BOX), efficientnet, positional_features=True,
+                          view_layout=True, positional_weight=20.0).perceive(frame).vector
+    assert weighted.shape == plain.shape == (1280 + 7 + 576,) and weighted.dtype == np.float32
+    np.testing.assert_array_equal(weighted[1280:1287], BOX_FEATURES * np.float32(20.0))
+    np.testing.assert_array_equal(weighted[:1280], plain[:1280])
+    np.testing.assert_array_equal(weighted[1287:], plain[1287:])
+    # A view without an object keeps its zeros, and the paper's -1 vector stays all -1.
+    empty = Perception(BoxDetector(None), efficientnet, positional_features=True,
+                       nothing_seen='embed_frame', positional_weight=20.0).perceive(frame)
+    assert np.array_equal(empty.vector[1280:], NO_BOX_FEATURES)
+    paper = Perception(BoxDetector(None), efficientnet, positional_features=True,
+                       positional_weight=20.0).perceive(frame)
+    assert np.array_equal(paper.vector, np.full(1287, -1.0, np.float32))
+
+
+def test_a_positional_weight_needs_the_features_and_its_range():
+    assert PerceptionConfig().positional_weight == 1.0
+    with pytest.raises(ValueError, match="'positional_weight' is 20.0 but the vectors have no"):
+        Perception(BoxDetector(BOX), PresenceEmbedder(), positional_weight=20.0)
+    for bad in (0.5, 101.0, 'x'):
+        with pytest.raises(ValueError, match="'positional_weight' is"):
+            Perception(BoxDetector(BOX), PresenceEmbedder(), positional_features=True,
+                       positional_weight=bad)
