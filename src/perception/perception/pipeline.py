@@ -38,10 +38,10 @@ from perception.positional import NO_BOX_FEATURES, position_features
 from perception.view_layout import LAYOUT_FEATURES, view_layout
 
 DETECTORS = ('threshold', 'sam', 'yolo')
-POSITIONAL_WEIGHT_RANGE = (1.0, 100.0)
 EMBEDDERS = ('efficientnet', 'clip', 'dinov2', 'presence')
 NOTHING_SEEN_RULES = ('paper', 'embed_frame')
 EFFICIENTNET_RUNTIMES = ('onnx', 'torch')
+POSITIONAL_WEIGHT_RANGE = (1.0, 100.0)     # >= 1: below, the box would count even less
 CHOICES = (('detector', DETECTORS), ('embedder', EMBEDDERS), ('nothing_seen', NOTHING_SEEN_RULES),
            ('efficientnet_runtime', EFFICIENTNET_RUNTIMES))
 
