@@ -129,8 +129,6 @@ def pipelines():
 
 def vectors(variant, frame, perception):
     """Return the vector of one frame under a variant."""
-    if variant in TREE_VIEWS:
-        variant = 'ours+layout'             # tree_view makes the tree's copy
     if variant in perception:
         return perception[variant].perceive(frame).vector
     vector = perception['ours'].perceive(frame).vector
@@ -210,8 +208,13 @@ def main(argv=None):
     sink = open(args.jsonl, 'w') if args.jsonl else None
     for bag in find_bags(args.folders):
         seed, arena, rows, truths, recorded, tree = read_bag(bag)
+        perceived = {}      # the @ variants share ours+layout's vectors: embed each frame once
         for variant in variants:
-            matrix = np.array([vectors(variant, r[3], perception) for r in rows], np.float64)
+            base = 'ours+layout' if variant in TREE_VIEWS else variant
+            if base not in perceived:
+                perceived[base] = np.array([vectors(base, r[3], perception) for r in rows],
+                                           np.float64)
+            matrix = perceived[base]
             tree_matrix = tree_view(matrix, *TREE_VIEWS[variant]) if variant in TREE_VIEWS \
                 else None
             metrics, regions = evaluate(seed, rows, truths, matrix, tree_matrix)

@@ -198,8 +198,6 @@ class Perception:
         if config.device != 'cpu' and needs_torch(config):
             torch_device(config.device)   # fail before loading anything
         check_view_layout(config.view_layout, config.embedder)   # before loading anything
-        check_positional_weight(config.positional_weight,
-                                config.positional_features or config.embedder == 'clip')
         return cls(make_detector(config), make_embedder(config), config.positional_features,
                    config.nothing_seen, config.view_layout, config.positional_weight)
 
