@@ -8,6 +8,7 @@ import threading
 import time
 
 from curiosity_common.ros.node_main import default_executor, executor_choice, shut_down
+from curiosity_common.tcp_rto import RtoTuner, Unsupported
 import pytest
 import rclpy
 from rclpy.context import Context
@@ -143,3 +144,40 @@ def test_a_bad_executor_choice_stops_the_node_with_exit_code_2_and_one_line(tmp_
     assert out.stderr.strip() == (
         "never: environment variable CURIOSITY_EXECUTOR is 'threads'; expected one of events, "
         'rclpy (or unset: events)')
+
+
+def test_a_node_lowers_the_minimum_tcp_retransmission_time_out_of_its_sockets(tmp_path):
+    try:
+        RtoTuner(20.0)
+    except Unsupported as error:
+        pytest.skip(f'{error.strerror} (this kernel: {os.uname().release})')
+    out = _run_node_script(
+        tmp_path, 'import socket\n'
+                  'class Listens(Node):\n'
+                  '    def __init__(self):\n'
+                  "        super().__init__('listens')\n"
+                  "        self.sock = socket.create_server(('127.0.0.1', 0))\n"
+                  '        self.done = threading.Event()\n'
+                  '        self.create_timer(0.1, self.look)\n'
+                  '    def look(self):\n'
+                  '        value = self.sock.getsockopt(socket.IPPROTO_TCP, 45)\n'
+                  '        if value == 20000:\n'
+                  "            print('set', value, flush=True)\n"
+                  '            self.done.set()\n',
+        "run_node('listens', Listens)", env={**os.environ, 'CURIOSITY_TCP_RTO_MIN_MS': '20'})
+    assert out.returncode == 0, out.stderr
+    assert 'set 20000' in out.stdout
+    assert ("minimum TCP retransmission time-out 20 ms on this node's TCP connections, not the "
+            "kernel's 200 ms (CURIOSITY_TCP_RTO_MIN_MS; 0 keeps the kernel's)") in out.stderr
+
+
+def test_a_bad_minimum_tcp_retransmission_time_out_stops_the_node_with_exit_code_2(tmp_path):
+    out = _run_node_script(
+        tmp_path, 'class Never(Node):\n'
+                  '    def __init__(self):\n'
+                  "        raise AssertionError('the node must not be made')\n",
+        "run_node('never', Never)", env={**os.environ, 'CURIOSITY_TCP_RTO_MIN_MS': '1000'})
+    assert out.returncode == 2, out.stderr
+    assert out.stderr.strip() == (
+        "never: environment variable CURIOSITY_TCP_RTO_MIN_MS is '1000'; expected a time in ms "
+        "from 5 to 200, or 0 for the kernel's")

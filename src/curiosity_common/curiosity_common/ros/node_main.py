@@ -40,7 +40,9 @@ import re
 import signal
 import sys
 import threading
+import time
 
+from curiosity_common import tcp_rto
 import rclpy
 from rclpy.exceptions import NameValidationException, ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
@@ -106,6 +108,37 @@ def _exit_unless_released(name, released, timeout_s, summary):
         os._exit(0)
 
 
+class TcpRtoLoop:
+    """Looks for new TCP sockets of this process every period_s and lowers their minimum RTO."""
+
+    def __init__(self, logger, environ=None, period_s=0.5):
+        milliseconds = tcp_rto.rto_min_ms(environ)      # ValueError: a bad variable, exit 2
+        self.logger, self.period_s, self.next_s, self.said = logger, period_s, 0.0, False
+        self.tuner = None
+        if milliseconds is None:
+            return
+        try:
+            self.tuner = tcp_rto.RtoTuner(milliseconds)
+        except tcp_rto.Unsupported as error:
+            logger.warning(
+                f'{error.strerror}: a lost TCP packet between hosts waits 200 ms; '
+                f'`sudo sysctl -w net.ipv4.tcp_rto_min_us={int(milliseconds * 1000)}` on each '
+                f'host lowers it for every socket (docs/two_hosts.md)')
+
+    def poll(self):
+        """Tune what is new, at most once a period."""
+        now = time.monotonic()
+        if self.tuner is None or now < self.next_s:
+            return
+        self.next_s = now + self.period_s
+        if self.tuner.tune() and not self.said:
+            self.said = True
+            self.logger.info(
+                f'minimum TCP retransmission time-out {self.tuner.milliseconds:g} ms on this '
+                f"node's TCP connections, not the kernel's 200 ms ({tcp_rto.VARIABLE}; 0 keeps "
+                "the kernel's)")
+
+
 def run_node(name, node_class, args=None, errors=START_UP_ERRORS, executor_for=None,
              period_s=0.1, destroy_timeout_s=10.0):
     """
@@ -124,13 +157,16 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS, executor_for=N
     node = executor = None
     try:
         executor_choice()           # a bad CURIOSITY_EXECUTOR stops the node before it starts
+        tcp_rto.rto_min_ms()        # and so does a bad CURIOSITY_TCP_RTO_MIN_MS
         node = node_class()
         executor = executor_for(node) if executor_for is not None else default_executor()
         executor.add_node(node)
         done = getattr(node, 'done', None) or threading.Event()
+        tcp = TcpRtoLoop(node.get_logger())
         # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
         while rclpy.ok() and not asked_to_stop.is_set() and not done.is_set():
             executor.spin_once(timeout_sec=period_s)
+            tcp.poll()
         if hasattr(node, 'drain'):
             node.drain(executor)
     except ExternalShutdownException:
