@@ -27,6 +27,10 @@ two hosts, compared turn by turn with the reference (bench/kill_resume.py's comp
   learns nothing) or as they leave (`egress`: the sender's own stack sees the failed sends, as
   when its interface drops them).
 
+The nodes lower the minimum TCP retransmission time-out of their sockets themselves
+(curiosity_common.tcp_rto; CURIOSITY_TCP_RTO_MIN_MS=0 in this command's environment keeps the
+kernel's 200 ms, as before commit ad2db19); `--tcp-rto-min-ms` sets the hosts' sysctl instead.
+
 Prints one line per run: turns recorded, failed, equal to the one-host run, the loop's wall
 time (first to last turn) and what the nodes logged of waits and restarts; then the table. Needs
 root (namespaces); nft for loss and outages.
@@ -47,6 +51,7 @@ import time
 
 from curiosity_bag.bag_reader import RunBag
 from curiosity_bringup.experiment_plan import commands, make_plan
+from curiosity_common import tcp_rto
 from curiosity_common.discovery import LOCAL_PROFILE, WIDE_PROFILE
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -235,8 +240,9 @@ def main(argv=None):
     parser.add_argument('--drop-at', choices=('ingress', 'egress'), default='ingress',
                         help='where nftables drops lost packets (default: as they arrive)')
     parser.add_argument('--tcp-rto-min-ms', type=float, default=None,
-                        help="both hosts' minimum TCP retransmission time-out (default: the "
-                             "kernel's, 200 ms)")
+                        help="both hosts' minimum TCP retransmission time-out, the sysctl "
+                             "(default: the kernel's, 200 ms); the nodes set their own sockets' "
+                             "unless CURIOSITY_TCP_RTO_MIN_MS=0")
     parser.add_argument('--domain-id', type=int, default=None)
     parser.add_argument('--run-timeout', type=float, default=900.0,
                         help='seconds a run may take before it is stopped (default 900)')
@@ -315,6 +321,7 @@ def print_table(rows, reference_s, args):
     print(f'{args.turns} turns of {args.preset}, seed {args.seed}; one host: loop '
           f'{reference_s:.2f} s; transport {args.transport}; packets dropped at {args.drop_at}'
           + (f'; TCP minimum RTO {args.tcp_rto_min_ms:g} ms' if args.tcp_rto_min_ms else '')
+          + f"; {tcp_rto.VARIABLE}={os.environ.get(tcp_rto.VARIABLE, '<unset>')}"
           + (f', profile {args.profile}' if args.profile else ''))
     print('| setup | condition | runs | recorded | failed | equal to one host | loop s (median) '
           '| x one host | x clean link |')

@@ -199,6 +199,14 @@ CHECKS = {
     'clean,loss5 --repeats 3 --tcp-rto-min-ms 10': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups static_peers,subnet,discovery_server_tcp '
     '--conditions clean --repeats 8': TWO_HOSTS_BENCH_RUN,
+    'CURIOSITY_TCP_RTO_MIN_MS=0 python bench/two_hosts.py --turns 100 --setups '
+    'static_peers,subnet --conditions clean,loss5 --repeats 3': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups subnet,discovery_server_tcp --conditions '
+    'loss5 --repeats 4': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
+    'outage5,restart': TWO_HOSTS_BENCH_RUN,
+    'export CURIOSITY_TCP_RTO_MIN_MS=0': TWO_HOSTS_BENCH_RUN + '; the variable itself is '
+        'src/curiosity_common/test/test_tcp_rto.py',
     # docs/workspace.md
     'python test/turn_digest.py bags/<its run> > test/reference/experiment2_s0_300.json':
         'test/test_reference_run.py (the digest it compares with)',

@@ -19,6 +19,7 @@ import sys
 import time
 
 from conftest import bench_module, DOMAIN_ID, ROOT
+from curiosity_common import tcp_rto
 import pytest
 
 hosts = bench_module('hosts')
@@ -33,6 +34,7 @@ def test_a_run_across_two_hosts_records_the_one_host_runs_turns(ros_env, tmp_pat
     out = subprocess.run([sys.executable, str(ROOT / 'bench' / 'two_hosts.py'), '--turns',
                           str(TURNS), '--setups', 'static_peers', '--conditions', 'clean',
                           '--domain-id', str(DOMAIN_ID), '--json', str(summary),
+                          '--keep', str(tmp_path / 'runs'),
                           '--run-timeout', '300'],      # within this call's own time-out
                          env=ros_env, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
@@ -42,6 +44,14 @@ def test_a_run_across_two_hosts_records_the_one_host_runs_turns(ros_env, tmp_pat
     assert row['mb_crossed'] > 1.0, row     # the frames crossed the veth (~0.3 MB a turn)
     left = subprocess.run(['ip', 'netns', 'list'], capture_output=True, text=True).stdout
     assert not set(row['namespaces']) & set(left.split()), f'namespaces left behind: {left}'
+    # Each node lowered the minimum TCP retransmission time-out of its connections (tcp_rto).
+    try:
+        tcp_rto.RtoTuner(tcp_rto.DEFAULT_MS)
+    except tcp_rto.Unsupported:
+        return
+    for node in ('bridge', 'recorder', 'perception', 'curiosity'):
+        log = tmp_path / 'runs' / 'static_peers' / 'clean-0' / 'logs' / f'{node}.log'
+        assert 'TCP retransmission time-out' in log.read_text(), log.read_text()[-2000:]
 
 
 @pytest.mark.parametrize('tcp', [False, True])
