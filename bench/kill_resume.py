@@ -196,6 +196,9 @@ def run_interrupted(plan, env, logs, kill_curiosity_at, kill_bridge_at, bridge_d
         graph.procs.pop('recorder')
         events['placed'] = re.findall(r'robot put back at (\(.*?\))',
                                       graph.log('curiosity-child'))
+        # The turns that name the bridge's restart (so the report names it).
+        events['restarts_named'] = [int(i) for i in re.findall(
+            r'turn (\d+): the bridge restarted before this turn', graph.log('curiosity-child'))]
     finally:
         graph.stop_all()
     return parent, plan.out / child_id, events

@@ -205,6 +205,8 @@ CHECKS = {
     'loss5 --repeats 4': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
     'outage5,restart': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
+    'restart --repeats 3': TWO_HOSTS_BENCH_RUN,
     'export CURIOSITY_TCP_RTO_MIN_MS=0': TWO_HOSTS_BENCH_RUN + '; the variable itself is '
         'src/curiosity_common/test/test_tcp_rto.py',
     # docs/workspace.md

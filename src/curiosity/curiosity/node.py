@@ -281,7 +281,8 @@ class CuriosityNode(Node):
         gc.collect()
         return super().destroy_node()
 
-    def _wait(self, future, timeout):
+    def _wait(self, future, timeout, give_up=None):
+        """Wait for future; False after timeout s, or as soon as give_up() says so."""
         done = threading.Event()
         future.add_done_callback(lambda _: done.set())
         deadline = timeout
@@ -289,6 +290,8 @@ class CuriosityNode(Node):
             if done.wait(min(0.2, deadline)):
                 return True
             deadline -= 0.2
+            if give_up is not None and give_up() and not done.is_set():
+                return False
         return done.is_set()
 
     def _wait_for_peers(self):
@@ -428,14 +431,28 @@ class CuriosityNode(Node):
         self.get_logger().warning(why)
         return state, why
 
-    def _bridge_restarted(self):
-        """Return True once when the bridge's pose publisher is not the one of the last turn."""
-        gids = {bytes(info.endpoint_gid) for info in self.get_publishers_info_by_topic(
+    def _pose_publishers(self):
+        return {bytes(info.endpoint_gid) for info in self.get_publishers_info_by_topic(
             POSE_TOPIC)}
+
+    def _bridge_restarted(self):
+        """Return True once when a pose publisher that the last turn did not know is there."""
+        gids = self._pose_publishers()
         if not gids:
             return False        # no bridge now: the goal's wait and retries handle that
         known, self._bridge_gids = self._bridge_gids, gids
-        return known is not None and not gids & known
+        # New, not only different: a bridge killed a moment ago stays in the graph until its
+        # lease ends, beside the one started again.
+        return known is not None and bool(gids - known)
+
+    def _new_bridge_while_waiting(self):
+        """True when a bridge started again after this try's goal went out (to the old one)."""
+        if self._bridge_gids is None or not self._pose_publishers() - self._bridge_gids:
+            return False
+        self.get_logger().warning(
+            f'turn {self._turn_index}: a new bridge started while this try waited for the '
+            'old one: trying again')
+        return True
 
     def _check_bridge(self, turn_index):
         """Return True (and say it, and note it for the turn) when the bridge restarted."""
@@ -460,13 +477,13 @@ class CuriosityNode(Node):
                                      turn_index=int(turn_index))
         request.time_allowance = Duration(seconds=self.action_timeout).to_msg()
         sent = self._motion.send_goal_async(request)
-        if not self._wait(sent, self.service_timeout):
+        if not self._wait(sent, self.service_timeout, self._new_bridge_while_waiting):
             raise NotAccepted()
         handle = sent.result()
         if not handle.accepted:
             raise Rejected()
         result = handle.get_result_async()
-        if not self._wait(result, self.action_timeout):
+        if not self._wait(result, self.action_timeout, self._new_bridge_while_waiting):
             handle.cancel_goal_async()
             raise NoResult()
         answer = result.result().result
