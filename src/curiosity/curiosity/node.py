@@ -446,7 +446,7 @@ class CuriosityNode(Node):
         return known is not None and bool(gids - known)
 
     def _new_bridge_while_waiting(self):
-        """True when a bridge started again after this try's goal went out (to the old one)."""
+        """Return True when a bridge started again after this try's goal went to the old one."""
         if self._bridge_gids is None or not self._pose_publishers() - self._bridge_gids:
             return False
         self.get_logger().warning(
