@@ -34,5 +34,7 @@ def test_a_run_killed_twice_and_resumed_records_the_uninterrupted_turns(ros_env,
     # motion retried on the new bridge.
     assert 17 <= result['parent_turns_recorded'] < 32
     assert len(result['placed']) >= 2
-    # One turn names the restart, though the killed bridge stays in the graph for its lease.
-    assert len(result['restarts_named']) == 1 and result['restarts_named'][0] > 32, result
+    # One turn names the restart, though the killed bridge stays in the graph for its lease:
+    # the first turn after the kill, or one of the next few on a busy machine.
+    assert len(result['restarts_named']) == 1, result
+    assert 0 <= result['restarts_named'][0] - result['bridge_killed_after_turn'] <= 3, result
