@@ -134,16 +134,22 @@ def test_the_executor_is_rclpys_events_executor_unless_the_environment_asks_othe
         executor_choice()
 
 
-def test_a_bad_executor_choice_stops_the_node_with_exit_code_2_and_one_line(tmp_path):
+@pytest.mark.parametrize('variable, value, line', [
+    ('CURIOSITY_EXECUTOR', 'threads', "never: environment variable CURIOSITY_EXECUTOR is "
+                                      "'threads'; expected one of events, rclpy (or unset: "
+                                      'events)'),
+    ('CURIOSITY_TCP_RTO_MIN_MS', '1000', 'never: environment variable CURIOSITY_TCP_RTO_MIN_MS '
+                                         "is '1000'; expected a time in ms from 5 to 200, or 0 "
+                                         "for the kernel's")])
+def test_a_bad_environment_variable_stops_the_node_with_exit_code_2_and_one_line(
+        tmp_path, variable, value, line):
     out = _run_node_script(
         tmp_path, 'class Never(Node):\n'
                   '    def __init__(self):\n'
                   "        raise AssertionError('the node must not be made')\n",
-        "run_node('never', Never)", env={**os.environ, 'CURIOSITY_EXECUTOR': 'threads'})
+        "run_node('never', Never)", env={**os.environ, variable: value})
     assert out.returncode == 2, out.stderr
-    assert out.stderr.strip() == (
-        "never: environment variable CURIOSITY_EXECUTOR is 'threads'; expected one of events, "
-        'rclpy (or unset: events)')
+    assert out.stderr.strip() == line
 
 
 def test_a_node_lowers_the_minimum_tcp_retransmission_time_out_of_its_sockets(tmp_path):
@@ -169,15 +175,3 @@ def test_a_node_lowers_the_minimum_tcp_retransmission_time_out_of_its_sockets(tm
     assert 'set 20000' in out.stdout
     assert ("minimum TCP retransmission time-out 20 ms on this node's TCP connections, not the "
             "kernel's 200 ms (CURIOSITY_TCP_RTO_MIN_MS; 0 keeps the kernel's)") in out.stderr
-
-
-def test_a_bad_minimum_tcp_retransmission_time_out_stops_the_node_with_exit_code_2(tmp_path):
-    out = _run_node_script(
-        tmp_path, 'class Never(Node):\n'
-                  '    def __init__(self):\n'
-                  "        raise AssertionError('the node must not be made')\n",
-        "run_node('never', Never)", env={**os.environ, 'CURIOSITY_TCP_RTO_MIN_MS': '1000'})
-    assert out.returncode == 2, out.stderr
-    assert out.stderr.strip() == (
-        "never: environment variable CURIOSITY_TCP_RTO_MIN_MS is '1000'; expected a time in ms "
-        "from 5 to 200, or 0 for the kernel's")
