@@ -203,6 +203,8 @@ CHECKS = {
     'static_peers,subnet --conditions clean,loss5 --repeats 3': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups subnet,discovery_server_tcp --conditions '
     'loss5 --repeats 4': TWO_HOSTS_BENCH_RUN,
+    'python bench/two_hosts.py --turns 100 --setups subnet,discovery_server_tcp --conditions '
+    'loss5 --repeats 6': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
     'outage5,restart': TWO_HOSTS_BENCH_RUN,
     'python bench/two_hosts.py --turns 100 --setups static_peers,subnet --conditions '
