@@ -14,6 +14,10 @@ between ~30 and ~44 turns/s through the graph (docs/benchmarks.md). CURIOSITY_EX
 the environment brings back rclpy's Python executors (SingleThreadedExecutor, or whatever the
 node asks for instead), e.g. to rule the executor out when something misbehaves.
 
+Across hosts (our LARGE_DATA profile, or CURIOSITY_TCP_RTO_MIN_MS), the loop also lowers the
+minimum TCP retransmission time-out of the process's TCP sockets twice a second, as Fast DDS
+opens them (curiosity_common.tcp_rto says why).
+
 A node class may define, each optional:
     done             a threading.Event the node sets when its work is over (the curiosity node
                      after its last turn, the recorder when the run it records ended): the node
