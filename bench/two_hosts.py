@@ -242,7 +242,7 @@ def main(argv=None):
     parser.add_argument('--tcp-rto-min-ms', type=float, default=None,
                         help="both hosts' minimum TCP retransmission time-out, the sysctl "
                              "(default: the kernel's, 200 ms); the nodes set their own sockets' "
-                             "unless CURIOSITY_TCP_RTO_MIN_MS=0")
+                             'unless CURIOSITY_TCP_RTO_MIN_MS=0')
     parser.add_argument('--domain-id', type=int, default=None)
     parser.add_argument('--run-timeout', type=float, default=900.0,
                         help='seconds a run may take before it is stopped (default 900)')

@@ -135,7 +135,7 @@ def test_the_executor_is_rclpys_events_executor_unless_the_environment_asks_othe
 
 
 @pytest.mark.parametrize('variable, value, line', [
-    ('CURIOSITY_EXECUTOR', 'threads', "never: environment variable CURIOSITY_EXECUTOR is "
+    ('CURIOSITY_EXECUTOR', 'threads', 'never: environment variable CURIOSITY_EXECUTOR is '
                                       "'threads'; expected one of events, rclpy (or unset: "
                                       'events)'),
     ('CURIOSITY_TCP_RTO_MIN_MS', '1000', 'never: environment variable CURIOSITY_TCP_RTO_MIN_MS '
