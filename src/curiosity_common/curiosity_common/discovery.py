@@ -44,12 +44,18 @@ LOCAL_SETTINGS = {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'ROS_STATIC_PEER
 WIDE_PROFILE, LOCAL_PROFILE = 'fastdds_profile_large_data.xml', 'fastdds_profile.xml'
 
 
+def wide_profile_in_use(environ):
+    """Return True when environ names our profile for other hosts (its TCP transport)."""
+    profile = environ.get('FASTRTPS_DEFAULT_PROFILES_FILE', '')
+    return os.path.basename(profile) == WIDE_PROFILE
+
+
 def this_host_only(environ, domain_id):
     """Return a copy of environ with discovery on this host and on domain_id, whatever it held."""
     env = {k: v for k, v in environ.items() if k not in WIDE_SETTINGS}
     env.update(LOCAL_SETTINGS, ROS_DOMAIN_ID=str(domain_id))
-    profile = env.get('FASTRTPS_DEFAULT_PROFILES_FILE', '')
-    if os.path.basename(profile) == WIDE_PROFILE:       # its TCP transport is for other hosts
+    if wide_profile_in_use(env):       # its TCP transport is for other hosts
+        profile = env['FASTRTPS_DEFAULT_PROFILES_FILE']
         env['FASTRTPS_DEFAULT_PROFILES_FILE'] = os.path.join(os.path.dirname(profile),
                                                              LOCAL_PROFILE)
     return env

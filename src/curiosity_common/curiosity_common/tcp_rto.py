@@ -20,7 +20,7 @@ import errno
 import os
 import socket
 
-from curiosity_common.discovery import WIDE_PROFILE
+from curiosity_common.discovery import wide_profile_in_use
 
 VARIABLE = 'CURIOSITY_TCP_RTO_MIN_MS'
 DEFAULT_MS = 10.0          # bench/two_hosts.py: 5 % loss then cost 1.19x the clean link, not 1.9x
@@ -34,8 +34,7 @@ def rto_min_ms(environ=None):
     env = os.environ if environ is None else environ
     text = env.get(VARIABLE, '').strip()
     if not text:
-        profile = env.get('FASTRTPS_DEFAULT_PROFILES_FILE', '')
-        return DEFAULT_MS if os.path.basename(profile) == WIDE_PROFILE else None
+        return DEFAULT_MS if wide_profile_in_use(env) else None
     try:
         value = float(text)
     except ValueError:

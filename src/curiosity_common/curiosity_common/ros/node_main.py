@@ -115,8 +115,8 @@ def _exit_unless_released(name, released, timeout_s, summary):
 class TcpRtoLoop:
     """Looks for new TCP sockets of this process every period_s and lowers their minimum RTO."""
 
-    def __init__(self, logger, environ=None, period_s=0.5):
-        milliseconds = tcp_rto.rto_min_ms(environ)      # ValueError: a bad variable, exit 2
+    def __init__(self, logger, milliseconds, period_s=0.5):
+        """milliseconds: tcp_rto.rto_min_ms()'s answer (None: the kernel's, nothing to do)."""
         self.logger, self.period_s, self.next_s, self.said = logger, period_s, 0.0, False
         self.tuner = None
         if milliseconds is None:
@@ -161,12 +161,12 @@ def run_node(name, node_class, args=None, errors=START_UP_ERRORS, executor_for=N
     node = executor = None
     try:
         executor_choice()           # a bad CURIOSITY_EXECUTOR stops the node before it starts
-        tcp_rto.rto_min_ms()        # and so does a bad CURIOSITY_TCP_RTO_MIN_MS
+        rto_min_ms = tcp_rto.rto_min_ms()   # and so does a bad CURIOSITY_TCP_RTO_MIN_MS
         node = node_class()
         executor = executor_for(node) if executor_for is not None else default_executor()
         executor.add_node(node)
         done = getattr(node, 'done', None) or threading.Event()
-        tcp = TcpRtoLoop(node.get_logger())
+        tcp = TcpRtoLoop(node.get_logger(), rto_min_ms)
         # spin_once in a loop, not spin(): spin() was seen to hang for good on SIGTERM.
         while rclpy.ok() and not asked_to_stop.is_set() and not done.is_set():
             executor.spin_once(timeout_sec=period_s)
